@@ -1,0 +1,189 @@
+// exodyn benchmarks — whole simulations with exodyn::Simulator (CVODE), wall time per run.
+//
+//   sim/three_link/bdf              a leg (thigh, shank, foot) hanging from a fixed hip, axial
+//                                   springs k = 1e5 N/m, 10 s at rtol 1e-8, BDF, outputs every
+//                                   10 ms (the default dt_out)
+//   sim/three_link/bdf_end_only     the same with outputs at t = 0 and 10 s only: the
+//                                   difference is the cost of 1000 output samples
+//   sim/three_link/adams            the same with Adams–Moulton (for the BDF/Jacobian choice)
+//   sim/tree12/bdf                  the 12-link tree, 10 s, rtol 1e-8, BDF
+//   rhs/three_link, rhs/tree12      one right-hand side SimulationSystem::rhs (what CVODE
+//                                   calls), at the initial state
+//
+// Gravity is (−9.81, 0, 0): hanging links point along −x, i.e. φ ≈ π, ψ ≈ 0, on the equator
+// of the angle chart, far from its poles ψ = ±π/2 (docs/simulation.md §4). x is up, y is
+// forward, z is lateral (ψ > 0 to the left).
+//
+// Counters: CVODE's steps, rhs_evals, jac_evals (and lin_rhs_evals, the right-hand sides of
+// its difference-quotient Jacobians), exodyn's output_evals, and rhs_total = the sum of the
+// three; us_per_rhs = wall time / rhs_total (an upper bound on the cost of one RHS).
+#include <benchmark/benchmark.h>
+
+#include <Eigen/Core>
+
+#include <string>
+#include <vector>
+
+#include "bench_common.hpp"
+#include "exodyn/exodyn.hpp"
+#include "exodyn/sim/simulator.hpp"
+
+namespace {
+
+using exodyn::LinkInputs;
+using exodyn::Model;
+using exodyn::SimulationOptions;
+using exodyn_bench::kPi;
+
+struct Scenario {
+  Model model;
+  std::vector<LinkInputs> inputs;
+  Eigen::VectorXd q0, qd0;
+};
+
+/// The three-link leg: thigh 7 kg / 0.45 m, shank 3.5 kg / 0.43 m, foot 1.2 kg / 0.25 m,
+/// COM at 0.43 of the length, rods of m l² / 12, k = 1e5 N/m, c = 20 N s/m (about 2 % of
+/// critical for the thigh's axial mode). Released mid-swing: thigh 17° forward, knee
+/// slightly flexed, foot pointing forward, with some rates in both angles.
+Scenario threeLink() {
+  Scenario s;
+  s.model.setGravity(Eigen::Vector3d(-9.81, 0.0, 0.0));
+  s.model.addLink(exodyn_bench::rod("thigh", exodyn::kBase, 7.0, 0.45, 0.43, 1e5, 20.0));
+  s.model.addLink(exodyn_bench::rod("shank", 0, 3.5, 0.43, 0.43, 1e5, 20.0));
+  s.model.addLink(exodyn_bench::rod("foot", 1, 1.2, 0.25, 0.43, 1e5, 20.0));
+  s.inputs.assign(3, LinkInputs{});
+  s.q0.resize(9);
+  s.qd0.resize(9);
+  //        φ_1..3                              ψ_1..3             l_1..3
+  s.q0 << kPi - 0.3, kPi - 0.1, 0.5 * kPi + 0.2, 0.05, -0.03, 0.02, 0.451, 0.43, 0.25;
+  s.qd0 << -1.5, 2.0, 0.5, 0.2, -0.1, 0.3, 0.0, 0.0, 0.0;
+  return s;
+}
+
+/// The 12-link tree of bench_common.hpp (k = 1e5 N/m, c = 50 N s/m on every link): pelvis,
+/// legs and arms hang, the torso stands up (+x), held by PD motors on its absolute angles
+/// (kp = 2000 N m/rad, kd = 200 N m s/rad). Legs and arms swing in antiphase.
+Scenario tree12() {
+  Scenario s;
+  s.model = exodyn_bench::makeTree12(1e5, 50.0);
+  s.model.setGravity(Eigen::Vector3d(-9.81, 0.0, 0.0));
+  const int n = s.model.nlinks();
+  s.inputs.assign(static_cast<std::size_t>(n), LinkInputs{});
+  const int torso = 7;
+  s.inputs[torso].torque_phi = exodyn::Torque::pd(exodyn::Signal::constant(0.0), 2000.0, 200.0);
+  s.inputs[torso].torque_psi = exodyn::Torque::pd(exodyn::Signal::constant(0.0), 2000.0, 200.0);
+  // Per link: φ, ψ, φ̇, ψ̇ (lengths at rest, length rates 0).
+  const double init[12][4] = {
+      {kPi, 0.0, 0.1, 0.0},                   // pelvis: hanging
+      {kPi - 0.3, 0.10, -1.0, 0.1},           // l_thigh: forward
+      {kPi - 0.1, 0.08, 1.5, 0.0},            // l_shank
+      {0.5 * kPi + 0.2, 0.05, 0.5, 0.0},      // l_foot: pointing forward
+      {kPi + 0.3, -0.10, 1.0, -0.1},          // r_thigh: backward
+      {kPi + 0.4, -0.08, -1.5, 0.0},          // r_shank
+      {0.5 * kPi + 0.1, -0.05, -0.5, 0.0},    // r_foot
+      {0.0, 0.0, 0.1, 0.05},                  // torso: up
+      {kPi + 0.2, 0.15, 0.8, 0.0},            // l_upper_arm: backward
+      {kPi + 0.1, 0.15, -0.5, 0.0},           // l_forearm
+      {kPi - 0.2, -0.15, -0.8, 0.0},          // r_upper_arm: forward
+      {kPi - 0.4, -0.15, 0.5, 0.0},           // r_forearm
+  };
+  s.q0.resize(3 * n);
+  s.qd0.setZero(3 * n);
+  for (int i = 0; i < n; ++i) {
+    s.q0[s.model.idxPhi(i)] = init[i][0];
+    s.q0[s.model.idxPsi(i)] = init[i][1];
+    s.q0[s.model.idxLength(i)] = s.model.link(i).rest_length;
+    s.qd0[s.model.idxPhi(i)] = init[i][2];
+    s.qd0[s.model.idxPsi(i)] = init[i][3];
+  }
+  return s;
+}
+
+SimulationOptions tenSeconds(SimulationOptions::Method method, double dt_out) {
+  SimulationOptions o;
+  o.t_end = 10.0;
+  o.rtol = 1e-8;
+  o.method = method;
+  o.dt_out = dt_out;
+  return o;
+}
+
+void runSimulation(benchmark::State& st, const Scenario& sc, const SimulationOptions& opt) {
+  exodyn::SimulationResult last;
+  double wall = 0.0;
+  for (auto _ : st) {
+    exodyn::Simulator sim(sc.model, sc.inputs, opt);  // setup is part of a run's cost
+    last = sim.run(sc.q0, sc.qd0, nullptr);
+    benchmark::DoNotOptimize(last.t_final);
+    if (!last.ok()) {
+      st.SkipWithError(("simulation failed: " + last.flag_name + ": " + last.message).c_str());
+      return;
+    }
+    wall += last.wall_time;
+  }
+  const auto& s = last.stats;
+  const double rhs_total = static_cast<double>(s.rhs_evals + s.lin_rhs_evals + s.output_evals);
+  st.counters["steps"] = static_cast<double>(s.steps);
+  st.counters["rhs_evals"] = static_cast<double>(s.rhs_evals);
+  st.counters["jac_evals"] = static_cast<double>(s.jac_evals);
+  st.counters["lin_rhs_evals"] = static_cast<double>(s.lin_rhs_evals);
+  st.counters["output_evals"] = static_cast<double>(s.output_evals);
+  st.counters["rhs_total"] = rhs_total;
+  st.counters["err_test_fails"] = static_cast<double>(s.err_test_fails);
+  st.counters["nonlin_iters"] = static_cast<double>(s.nonlin_iters);
+  const double per_run = wall / static_cast<double>(st.iterations());
+  st.counters["sim_wall_ms"] = 1e3 * per_run;  // Simulator's own clock, run() only
+  st.counters["us_per_rhs"] = 1e6 * per_run / rhs_total;
+}
+
+void runRhs(benchmark::State& st, const Scenario& sc) {
+  exodyn::SimulationSystem sys(sc.model, sc.inputs);
+  std::vector<double> y(static_cast<std::size_t>(sys.nstate())), yd(y.size());
+  sys.packState(sc.q0, sc.qd0, y.data());
+  double t = 0.0;
+  if (!sys.rhs(t, y.data(), yd.data())) {
+    st.SkipWithError("the right-hand side failed at the initial state");
+    return;
+  }
+  for (auto _ : st) {
+    const bool ok = sys.rhs(t, y.data(), yd.data());
+    benchmark::DoNotOptimize(ok);
+    benchmark::DoNotOptimize(yd.data());
+    benchmark::ClobberMemory();
+  }
+  st.counters["states"] = static_cast<double>(sys.nstate());
+}
+
+void registerAll() {
+  using M = SimulationOptions::Method;
+  static const Scenario leg = threeLink();
+  static const Scenario tree = tree12();
+  benchmark::RegisterBenchmark("sim/three_link/bdf", [](benchmark::State& st) {
+    runSimulation(st, leg, tenSeconds(M::BDF, 0.01));
+  })->Unit(benchmark::kMillisecond);
+  benchmark::RegisterBenchmark("sim/three_link/bdf_end_only", [](benchmark::State& st) {
+    runSimulation(st, leg, tenSeconds(M::BDF, 10.0));
+  })->Unit(benchmark::kMillisecond);
+  benchmark::RegisterBenchmark("sim/three_link/adams", [](benchmark::State& st) {
+    runSimulation(st, leg, tenSeconds(M::Adams, 0.01));
+  })->Unit(benchmark::kMillisecond);
+  benchmark::RegisterBenchmark("sim/tree12/bdf", [](benchmark::State& st) {
+    runSimulation(st, tree, tenSeconds(M::BDF, 0.01));
+  })->Unit(benchmark::kMillisecond);
+  benchmark::RegisterBenchmark("rhs/three_link", [](benchmark::State& st) { runRhs(st, leg); })
+      ->Unit(benchmark::kMicrosecond);
+  benchmark::RegisterBenchmark("rhs/tree12", [](benchmark::State& st) { runRhs(st, tree); })
+      ->Unit(benchmark::kMicrosecond);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  registerAll();
+  exodyn_bench::addBuildContext();
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}

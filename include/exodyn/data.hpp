@@ -1,0 +1,70 @@
+// exodyn — the reusable workspace of the algorithms (Pinocchio's Model/Data split).
+#pragma once
+
+#include <Eigen/Cholesky>
+#include <Eigen/Core>
+
+#include "exodyn/model.hpp"
+
+namespace exodyn {
+
+/// Everything the algorithms compute, preallocated once from a model, so that
+/// every algorithm runs without heap allocation afterwards (docs/api.md).
+///
+/// Per-link quantities are stored column-wise (column i = link i).
+template <typename Scalar_, int N = Eigen::Dynamic>
+struct DataTpl {
+  using Scalar = Scalar_;
+  static constexpr int Links = N;
+  static constexpr int Dofs = dofsOf(N);
+  using Model = ModelTpl<Scalar, N>;
+  using VectorN = Eigen::Matrix<Scalar, N, 1>;
+  using Matrix3N = Eigen::Matrix<Scalar, 3, N>;
+  using VectorQ = Eigen::Matrix<Scalar, Dofs, 1>;
+  using MatrixQ = Eigen::Matrix<Scalar, Dofs, Dofs>;
+
+  // Link frames (docs/model.md §1): u = rod direction, e_phi = ∂u/∂φ / cos ψ, e_psi = ∂u/∂ψ.
+  VectorN cos_phi, sin_phi, cos_psi, sin_psi, length;
+  Matrix3N u, e_phi, e_psi;
+
+  // Kinematics (kinematics.hpp): proximal joint p_i, distal end d_i, COM c_i and their velocities;
+  // rod_velocity v_i = d/dt (l_i u_i).
+  Matrix3N joint, distal, com;
+  Matrix3N joint_velocity, distal_velocity, com_velocity, rod_velocity;
+
+  // α_i: the velocity-product part of d²/dt² (l_i u_i) (docs/model.md §4, eq. C1).
+  Matrix3N alpha;
+  // Work arrays of the μ-weighted sums Σ_j μ_ij X_j (docs/model.md §5).
+  Matrix3N rod_acceleration, mu_sum, prefix, subtree;
+
+  // O(n) forward dynamics (docs/model.md §8.2): right-hand sides and solutions in
+  // distal-point coordinates, and the 3×3 blocks of the tree-structured matrix K'
+  // (diagonal D_i, coupling C_i to the parent), stored side by side.
+  Matrix3N fd_rhs, fd_sol;
+  Eigen::Matrix<Scalar, 3, Dofs> fd_diag, fd_coupling;
+
+  MatrixQ M;  ///< mass matrix (mass_matrix.hpp)
+  VectorQ coriolis, gravity, elastic, damping, h;  ///< terms of h(q, q̇)
+  VectorQ tau;  ///< output of inverseDynamics
+  VectorQ qdd;  ///< output of forwardDynamics
+  Eigen::LLT<MatrixQ> llt;  ///< Cholesky factor of M (forwardDynamics)
+
+  explicit DataTpl(const Model& model) { resize(model.nlinks()); }
+
+  void resize(int n) {
+    for (VectorN* v : {&cos_phi, &sin_phi, &cos_psi, &sin_psi, &length}) v->setZero(n);
+    for (Matrix3N* m : {&u, &e_phi, &e_psi, &joint, &distal, &com, &joint_velocity,
+                        &distal_velocity, &com_velocity, &rod_velocity, &alpha,
+                        &rod_acceleration, &mu_sum, &prefix, &subtree, &fd_rhs, &fd_sol})
+      m->setZero(3, n);
+    fd_diag.setZero(3, 3 * n);
+    fd_coupling.setZero(3, 3 * n);
+    M.setZero(3 * n, 3 * n);
+    for (VectorQ* v : {&coriolis, &gravity, &elastic, &damping, &h, &tau, &qdd}) v->setZero(3 * n);
+    llt = Eigen::LLT<MatrixQ>(3 * n);  // preallocates the factor; compute() fills it
+  }
+};
+
+using Data = DataTpl<double>;
+
+}  // namespace exodyn

@@ -1,0 +1,16 @@
+// exodyn — everything: #include <exodyn/exodyn.hpp>
+#pragma once
+
+#include "exodyn/axial.hpp"
+#include "exodyn/coriolis.hpp"
+#include "exodyn/data.hpp"
+#include "exodyn/dynamics.hpp"
+#include "exodyn/energy.hpp"
+#include "exodyn/gravity.hpp"
+#include "exodyn/inputs.hpp"
+#include "exodyn/kinematics.hpp"
+#include "exodyn/mass_matrix.hpp"
+#include "exodyn/matrix_form.hpp"
+#include "exodyn/model.hpp"
+#include "exodyn/validate.hpp"
+#include "exodyn/version.hpp"

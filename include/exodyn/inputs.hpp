@@ -1,0 +1,220 @@
+// exodyn — time signals and per-link inputs of a simulation (docs/simulation.md §2).
+//
+// Header-only, Eigen only: controllers may use the signals too. Evaluation never allocates.
+#pragma once
+
+#include <Eigen/Dense>
+
+#include <cmath>
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace exodyn {
+
+/// A sampled function of time, interpolated linearly or by a cubic spline, optionally
+/// periodic (docs/simulation.md §2.2). Immutable after construction.
+class Table {
+ public:
+  enum class Interpolation { Linear, Cubic };
+
+  /// `t` strictly increasing, at least 2 samples. A periodic table repeats with period
+  /// t.back() − t.front() and needs v.front() == v.back(); its spline is periodic too
+  /// (C² across the wrap). A non-periodic table holds its end values outside [t0, tN].
+  Table(std::vector<double> t, std::vector<double> v, Interpolation interp, bool periodic)
+      : t_(std::move(t)), v_(std::move(v)), interp_(interp), periodic_(periodic) {
+    const std::size_t n = t_.size();
+    if (n < 2 || v_.size() != n) throw std::invalid_argument("a table needs at least 2 (time, value) rows");
+    for (std::size_t k = 0; k < n; ++k) {
+      if (!std::isfinite(t_[k]) || !std::isfinite(v_[k]))
+        throw std::invalid_argument("table row " + std::to_string(k + 1) + ": non-finite number");
+      if (k > 0 && !(t_[k] > t_[k - 1]))
+        throw std::invalid_argument("table row " + std::to_string(k + 1) +
+                                    ": times must increase strictly");
+    }
+    if (periodic_ && std::abs(v_.front() - v_.back()) > 1e-12 * (1.0 + std::abs(v_.front())))
+      throw std::invalid_argument("a periodic table must end on its first value");
+    m_.assign(n, 0.0);
+    if (interp_ == Interpolation::Cubic) computeSpline();
+  }
+
+  double period() const { return t_.back() - t_.front(); }
+  bool periodic() const { return periodic_; }
+  Interpolation interpolation() const { return interp_; }
+  const std::vector<double>& times() const { return t_; }
+  const std::vector<double>& values() const { return v_; }
+
+  /// Value and its first two time derivatives at t.
+  void eval(double t, double& value, double& rate, double& accel) const {
+    if (periodic_) {
+      const double P = period();
+      t = t_.front() + (t - t_.front()) - P * std::floor((t - t_.front()) / P);
+    } else if (t <= t_.front() || t >= t_.back()) {  // hold the end value
+      value = t <= t_.front() ? v_.front() : v_.back();
+      rate = accel = 0.0;
+      return;
+    }
+    // Interval k with t_k <= t < t_{k+1} (binary search).
+    std::size_t lo = 0, hi = t_.size() - 1;
+    while (hi - lo > 1) {
+      const std::size_t mid = (lo + hi) / 2;
+      (t_[mid] <= t ? lo : hi) = mid;
+    }
+    const double h = t_[hi] - t_[lo], a = (t_[hi] - t) / h, b = (t - t_[lo]) / h;
+    if (interp_ == Interpolation::Linear) {
+      value = a * v_[lo] + b * v_[hi];
+      rate = (v_[hi] - v_[lo]) / h;
+      accel = 0.0;
+      return;
+    }
+    // Cubic spline with second derivatives m_k at the knots.
+    value = a * v_[lo] + b * v_[hi] + ((a * a * a - a) * m_[lo] + (b * b * b - b) * m_[hi]) * h * h / 6.0;
+    rate = (v_[hi] - v_[lo]) / h + ((1.0 - 3.0 * a * a) * m_[lo] + (3.0 * b * b - 1.0) * m_[hi]) * h / 6.0;
+    accel = a * m_[lo] + b * m_[hi];
+  }
+
+ private:
+  /// Knot second derivatives: natural end conditions (m = 0 at both ends), or periodic
+  /// (m and the first derivative continuous across the wrap). Setup only.
+  void computeSpline() {
+    const int n = static_cast<int>(t_.size());
+    const int k = periodic_ ? n - 1 : n;  // unknowns (periodic: m_{n-1} = m_0)
+    Eigen::MatrixXd A = Eigen::MatrixXd::Zero(k, k);
+    Eigen::VectorXd r = Eigen::VectorXd::Zero(k);
+    auto h = [&](int i) {  // interval i (wrapping for periodic)
+      i = (i % (n - 1) + (n - 1)) % (n - 1);
+      return t_[i + 1] - t_[i];
+    };
+    auto dv = [&](int i) {
+      i = (i % (n - 1) + (n - 1)) % (n - 1);
+      return (v_[i + 1] - v_[i]) / (t_[i + 1] - t_[i]);
+    };
+    for (int i = 0; i < k; ++i) {
+      const bool end = !periodic_ && (i == 0 || i == n - 1);
+      if (end) {
+        A(i, i) = 1.0;
+        continue;
+      }
+      const double hl = h(i - 1), hr = h(i);
+      A(i, (i - 1 + k) % k) += hl / 6.0;
+      A(i, i) += (hl + hr) / 3.0;
+      A(i, (i + 1) % k) += hr / 6.0;
+      r[i] = dv(i) - dv(i - 1);
+    }
+    const Eigen::VectorXd m = A.partialPivLu().solve(r);
+    for (int i = 0; i < k; ++i) m_[i] = m[i];
+    if (periodic_) m_[n - 1] = m_[0];
+  }
+
+  std::vector<double> t_, v_, m_;
+  Interpolation interp_;
+  bool periodic_;
+};
+
+/// A scalar function of time: constant, offset + amplitude·sin(omega·t + phase), or a table.
+/// Value, rate and acceleration are exact for the constant and the sine.
+struct Signal {
+  enum class Kind { Constant, Sine, Table };
+  Kind kind = Kind::Constant;
+  double offset = 0.0;     ///< the constant's value, or the sine's offset
+  double amplitude = 0.0;  ///< sine
+  double omega = 0.0;      ///< sine [rad/s]
+  double phase = 0.0;      ///< sine [rad]
+  std::shared_ptr<const Table> table;
+
+  static Signal constant(double c) {
+    Signal s;
+    s.offset = c;
+    return s;
+  }
+  static Signal sine(double offset, double amplitude, double omega, double phase) {
+    Signal s;
+    s.kind = Kind::Sine;
+    s.offset = offset;
+    s.amplitude = amplitude;
+    s.omega = omega;
+    s.phase = phase;
+    return s;
+  }
+  static Signal fromTable(std::shared_ptr<const Table> t) {
+    Signal s;
+    s.kind = Kind::Table;
+    s.table = std::move(t);
+    return s;
+  }
+
+  bool isZero() const { return kind == Kind::Constant && offset == 0.0; }
+
+  void eval(double t, double& value, double& rate, double& accel) const {
+    switch (kind) {
+      case Kind::Constant:
+        value = offset;
+        rate = accel = 0.0;
+        return;
+      case Kind::Sine: {
+        const double arg = omega * t + phase, s = std::sin(arg), c = std::cos(arg);
+        value = offset + amplitude * s;
+        rate = amplitude * omega * c;
+        accel = -amplitude * omega * omega * s;
+        return;
+      }
+      case Kind::Table:
+        table->eval(t, value, rate, accel);
+        return;
+    }
+  }
+  double value(double t) const {
+    double v = 0, r = 0, a = 0;
+    eval(t, v, r, a);
+    return v;
+  }
+};
+
+/// A generalized force on one angle coordinate: an open-loop signal, or a PD motor
+/// tracking a reference angle: M = kp (ref(t) − angle) + kd (ref'(t) − rate), the
+/// feedback-controlled joint motor of the seed (docs/simulation.md §2.3).
+struct Torque {
+  enum class Kind { Signal, PD };
+  Kind kind = Kind::Signal;
+  exodyn::Signal signal;     ///< the torque (Kind::Signal) or the reference angle (Kind::PD)
+  double kp = 0.0, kd = 0.0;  ///< PD gains [N m/rad], [N m s/rad]
+
+  static Torque open(exodyn::Signal s) {
+    Torque t;
+    t.signal = std::move(s);
+    return t;
+  }
+  static Torque pd(exodyn::Signal reference, double kp, double kd) {
+    Torque t;
+    t.kind = Kind::PD;
+    t.signal = std::move(reference);
+    t.kp = kp;
+    t.kd = kd;
+    return t;
+  }
+  bool isZero() const { return kind == Kind::Signal && signal.isZero(); }
+
+  double value(double t, double angle, double rate) const {
+    double v = 0, r = 0, a = 0;
+    signal.eval(t, v, r, a);
+    return kind == Kind::Signal ? v : kp * (v - angle) + kd * (r - rate);
+  }
+};
+
+/// How a link's length evolves (docs/simulation.md §2.1).
+enum class LengthMode {
+  Elastic,     ///< l is a degree of freedom with the link's spring and damper, plus `axial_force`
+  Prescribed,  ///< Δl(t) = `delta_length`(t) is imposed; spring and damper are not used
+};
+
+/// Everything applied to one link during a simulation.
+struct LinkInputs {
+  Torque torque_phi, torque_psi;  ///< generalized forces M_φ, M_ψ [N m]
+  LengthMode length_mode = LengthMode::Elastic;
+  Signal axial_force;   ///< F_l [N] (elastic links)
+  Signal delta_length;  ///< Δl(t) [m] (prescribed links)
+};
+
+}  // namespace exodyn

@@ -1,0 +1,156 @@
+// exodyn — the n-link model: links, topology, gravity (docs/model.md §1).
+#pragma once
+
+#include <Eigen/Core>
+
+#include <cstddef>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace exodyn {
+
+/// Compile-time size helpers: 3 generalized coordinates per link (φ, ψ, l).
+constexpr int dofsOf(int links) { return links == Eigen::Dynamic ? Eigen::Dynamic : 3 * links; }
+
+/// Parent index of a link attached to the fixed point O.
+constexpr int kBase = -1;
+
+/// One rod of variable length (docs/model.md §1). All quantities in SI units.
+template <typename Scalar>
+struct LinkTpl {
+  std::string name;
+  int parent = kBase;           ///< index of the parent link (earlier in the list), or kBase
+  Scalar mass{1};               ///< m_i > 0 [kg]
+  Scalar inertia{0};            ///< I_i >= 0, transverse, about the COM [kg m^2]
+  Scalar com_ratio{0.5};        ///< n_i in [0, 1]: the COM lies at n_i l_i from the proximal joint
+  Scalar rest_length{1};        ///< l0_i > 0 [m]
+  Scalar stiffness{0};          ///< k_i >= 0, axial [N/m]
+  Scalar damping{0};            ///< c_i >= 0, axial viscous [N s/m]
+
+  template <typename NewScalar>
+  LinkTpl<NewScalar> cast() const {
+    LinkTpl<NewScalar> o;
+    o.name = name;
+    o.parent = parent;
+    o.mass = NewScalar(mass);
+    o.inertia = NewScalar(inertia);
+    o.com_ratio = NewScalar(com_ratio);
+    o.rest_length = NewScalar(rest_length);
+    o.stiffness = NewScalar(stiffness);
+    o.damping = NewScalar(damping);
+    return o;
+  }
+};
+
+/// The immutable description of a rod system (Pinocchio-style: algorithms take a
+/// const Model and a mutable Data workspace).
+///
+/// Links are stored in topological order: a link's parent always precedes it.
+/// Mutation goes through addLink / setLink / setGravity, which keep the derived
+/// mass coefficients (docs/model.md §2) up to date.
+///
+/// `N` is the number of links when known at compile time (fixed-size Data), or
+/// Eigen::Dynamic.
+template <typename Scalar_, int N = Eigen::Dynamic>
+class ModelTpl {
+ public:
+  using Scalar = Scalar_;
+  using Link = LinkTpl<Scalar>;
+  using Vector3 = Eigen::Matrix<Scalar, 3, 1>;
+  static constexpr int Links = N;
+  static constexpr int Dofs = dofsOf(N);
+
+  ModelTpl() : gravity_(Scalar(0), Scalar(0), Scalar(-9.81)) {}
+
+  /// Appends a link; returns its index. The parent must be kBase or an earlier
+  /// index — anything else is kept as given and reported by validate().
+  int addLink(const Link& link) {
+    links_.push_back(link);
+    refresh();
+    return static_cast<int>(links_.size()) - 1;
+  }
+
+  void setLink(int i, const Link& link) {
+    links_.at(static_cast<std::size_t>(i)) = link;
+    refresh();
+  }
+
+  void setGravity(const Vector3& g) { gravity_ = g; }
+
+  int nlinks() const { return static_cast<int>(links_.size()); }
+  int nq() const { return 3 * nlinks(); }
+  const Link& link(int i) const { return links_[static_cast<std::size_t>(i)]; }
+  const std::vector<Link>& links() const { return links_; }
+  int parent(int i) const { return links_[static_cast<std::size_t>(i)].parent; }
+  const Vector3& gravity() const { return gravity_; }
+
+  /// Index of link i's coordinates in q (block order of eqs. (13)–(15)).
+  int idxPhi(int i) const { return i; }
+  int idxPsi(int i) const { return nlinks() + i; }
+  int idxLength(int i) const { return 2 * nlinks() + i; }
+
+  /// True when `a` is a strict ancestor of `j` (a lies on the path from j to O).
+  bool isAncestor(int a, int j) const {
+    for (int k = parentOrBase(j); k != kBase; k = parentOrBase(k))
+      if (k == a) return true;
+    return false;
+  }
+
+  /// Σ m_k over the strict descendants of link i (the links distal to it).
+  const Scalar& distalMass(int i) const { return distal_mass_[static_cast<std::size_t>(i)]; }
+  /// μ_ii = m_i n_i² + Σ_{k ∈ desc(i)} m_k (docs/model.md §2, eq. M1).
+  const Scalar& muDiag(int i) const { return mu_diag_[static_cast<std::size_t>(i)]; }
+  /// γ_i = m_i n_i + Σ_{k ∈ desc(i)} m_k: μ_aj = γ_j for every ancestor a of j (eq. M2),
+  /// and the first-moment coefficient of gravity (eq. G1).
+  const Scalar& gamma(int i) const { return gamma_[static_cast<std::size_t>(i)]; }
+
+  /// μ_ij of docs/model.md §2 for any pair (0 for links on different branches).
+  Scalar mu(int i, int j) const {
+    if (i == j) return muDiag(i);
+    if (isAncestor(i, j)) return gamma(j);
+    if (isAncestor(j, i)) return gamma(i);
+    return Scalar(0);
+  }
+
+  template <typename NewScalar>
+  ModelTpl<NewScalar, N> cast() const {
+    ModelTpl<NewScalar, N> o;
+    for (const Link& l : links_) o.addLink(l.template cast<NewScalar>());
+    o.setGravity(gravity_.template cast<NewScalar>());
+    return o;
+  }
+
+ private:
+  /// Parent index if it is a valid earlier link, else kBase (guards invalid input).
+  int parentOrBase(int i) const {
+    const int p = links_[static_cast<std::size_t>(i)].parent;
+    return (p >= 0 && p < i) ? p : kBase;
+  }
+
+  void refresh() {
+    const std::size_t n = links_.size();
+    distal_mass_.assign(n, Scalar(0));
+    mu_diag_.assign(n, Scalar(0));
+    gamma_.assign(n, Scalar(0));
+    // Backward pass: children follow their parents, so one sweep accumulates subtrees.
+    for (int i = static_cast<int>(n) - 1; i >= 0; --i) {
+      const int p = parentOrBase(i);
+      if (p != kBase) distal_mass_[p] += distal_mass_[i] + links_[i].mass;
+    }
+    for (std::size_t i = 0; i < n; ++i) {
+      const Link& L = links_[i];
+      mu_diag_[i] = L.mass * L.com_ratio * L.com_ratio + distal_mass_[i];
+      gamma_[i] = L.mass * L.com_ratio + distal_mass_[i];
+    }
+  }
+
+  std::vector<Link> links_;
+  Vector3 gravity_;
+  std::vector<Scalar> distal_mass_, mu_diag_, gamma_;
+};
+
+using Model = ModelTpl<double>;
+using Link = LinkTpl<double>;
+
+}  // namespace exodyn

@@ -1,0 +1,549 @@
+// exodyn — time integration with SUNDIALS CVODE 6 (docs/simulation.md). Target exodyn::sim.
+#pragma once
+
+#include <cvode/cvode.h>
+#include <nvector/nvector_serial.h>
+#include <sundials/sundials_context.h>
+#include <sunlinsol/sunlinsol_dense.h>
+#include <sunmatrix/sunmatrix_dense.h>
+#include <sunnonlinsol/sunnonlinsol_fixedpoint.h>
+
+#include <Eigen/Core>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdlib>
+#include <functional>
+#include <memory>
+#include <sstream>
+#include <string>
+#include <type_traits>
+#include <utility>
+#include <vector>
+
+#include "exodyn/kinematics.hpp"
+#include "exodyn/sim/system.hpp"
+
+namespace exodyn {
+
+struct SimulationOptions {
+  enum class Method { BDF, Adams };
+  double t_start = 0.0;
+  double t_end = 1.0;     ///< [s]
+  double dt_out = 0.01;   ///< output sample period [s]
+  Method method = Method::BDF;
+  double rtol = 1e-8;
+  double atol = 1e-10;              ///< scalar absolute tolerance
+  std::vector<double> atol_vector;  ///< per state component [q_f; q̇_f], overrides atol if set
+  double max_step = 0.0;            ///< 0: no limit [s]
+  long max_steps = 10000000;        ///< total step budget over the run
+  /// Stop when |cos ψ_i| falls below this (the angle chart's pole, docs/simulation.md §4).
+  double cos_psi_margin = 1e-3;
+  /// Stop when l_i falls below this fraction of l0_i.
+  double length_margin = 0.01;
+};
+
+/// CVODE's counters at the end of a run (docs/simulation.md §5).
+struct SimulationStats {
+  long steps = 0, rhs_evals = 0, jac_evals = 0, lin_rhs_evals = 0, err_test_fails = 0,
+       nonlin_iters = 0, nonlin_conv_fails = 0, root_evals = 0;
+  long output_evals = 0;  ///< right-hand sides evaluated by exodyn for outputs and work integrals
+};
+
+/// Work of one actuator over the run, split by sign: the negative part is what recuperation
+/// could recover.
+struct ActuatorWork {
+  std::string name;
+  double positive = 0.0, negative = 0.0;
+};
+
+enum class SimulationStatus {
+  Completed,  ///< reached t_end
+  Singular,   ///< stopped at a coordinate singularity (cos ψ → 0 or l → 0)
+  Failed,     ///< CVODE failed, a non-finite value appeared, or the step budget ran out
+  Stopped,    ///< the sample callback asked to stop
+};
+
+struct SimulationResult {
+  SimulationStatus status = SimulationStatus::Completed;
+  std::string message;    ///< empty on success
+  std::string flag_name;  ///< CVODE's flag (CV_CONV_FAILURE, …) or exodyn's (NON_FINITE, SINGULAR, …)
+  double t_final = 0.0;
+  SimulationStats stats;
+  std::vector<ActuatorWork> work;
+  double work_in = 0.0;     ///< W_in(t_final): work of all inputs
+  double dissipated = 0.0;  ///< D(t_final): energy dissipated by the dampers
+  double max_energy_residual = 0.0;  ///< max over samples of |E − E0 − W_in + D|
+  double wall_time = 0.0;   ///< [s]
+  bool ok() const { return status == SimulationStatus::Completed; }
+};
+
+/// What the sample callback sees. The system holds the full q, q̇, q̈, Q and the kinematics
+/// (distal positions in system.data().distal) at time t.
+struct SimulationSample {
+  double t;
+  SimulationSystem& system;
+  double T, V, E, work_in, dissipated;
+};
+
+namespace detail {
+struct SunDeleter {
+  void operator()(std::remove_pointer_t<SUNContext> * p) const { SUNContext ctx = p; SUNContext_Free(&ctx); }
+  void operator()(std::remove_pointer_t<N_Vector> * p) const { N_VDestroy(p); }
+  void operator()(std::remove_pointer_t<SUNMatrix> * p) const { SUNMatDestroy(p); }
+  void operator()(std::remove_pointer_t<SUNLinearSolver> * p) const { SUNLinSolFree(p); }
+  void operator()(std::remove_pointer_t<SUNNonlinearSolver> * p) const { SUNNonlinSolFree(p); }
+};
+template <typename T>
+using SunPtr = std::unique_ptr<std::remove_pointer_t<T>, SunDeleter>;
+struct CvodeMem {
+  void* mem = nullptr;
+  ~CvodeMem() {
+    if (mem) CVodeFree(&mem);
+  }
+};
+
+inline std::string flagName(int flag) {
+  char* s = CVodeGetReturnFlagName(flag);
+  std::string out = s ? s : "CV_UNKNOWN";
+  std::free(s);
+  return out;
+}
+
+inline std::string flagMeaning(int flag) {
+  switch (flag) {
+    case CV_TOO_MUCH_WORK: return "too many steps";
+    case CV_TOO_MUCH_ACC: return "the requested accuracy cannot be reached";
+    case CV_ERR_FAILURE: return "repeated error-test failures (or |h| = h_min)";
+    case CV_CONV_FAILURE: return "repeated nonlinear-solver convergence failures";
+    case CV_LSETUP_FAIL: return "the linear solver setup failed";
+    case CV_LSOLVE_FAIL: return "the linear solve failed";
+    case CV_RHSFUNC_FAIL: return "the right-hand side failed unrecoverably";
+    case CV_FIRST_RHSFUNC_ERR: return "the right-hand side failed at the first call";
+    case CV_REPTD_RHSFUNC_ERR: return "the right-hand side failed repeatedly (mass matrix not positive definite)";
+    case CV_UNREC_RHSFUNC_ERR: return "the right-hand side failed and could not recover";
+    case CV_RTFUNC_FAIL: return "a root function failed";
+    case CV_TOO_CLOSE: return "t_end is too close to t_start";
+    default: return "CVODE error";
+  }
+}
+
+inline std::string num(double v) {
+  std::ostringstream s;
+  s.precision(6);
+  s << v;
+  return s.str();
+}
+}  // namespace detail
+
+/// Integrates a SimulationSystem with CVODE (BDF + dense Newton, or Adams + fixed point).
+/// Sundials objects live for one run() and are released by RAII whatever happens.
+class Simulator {
+ public:
+  using SampleCallback = std::function<bool(const SimulationSample&)>;
+
+  Simulator(const Model& model, std::vector<LinkInputs> inputs, SimulationOptions options)
+      : sys_(model, std::move(inputs)), opt_(std::move(options)) {
+    const int n = sys_.model().nlinks();
+    for (int i = 0; i < n; ++i) {
+      const std::string id = std::to_string(i + 1);
+      names_.push_back("phi_" + id);
+    }
+    std::vector<std::string> full(static_cast<std::size_t>(3 * n));
+    for (int i = 0; i < n; ++i) {
+      const std::string id = std::to_string(i + 1);
+      full[static_cast<std::size_t>(sys_.model().idxPhi(i))] = "phi_" + id;
+      full[static_cast<std::size_t>(sys_.model().idxPsi(i))] = "psi_" + id;
+      full[static_cast<std::size_t>(sys_.model().idxLength(i))] = "l_" + id;
+    }
+    names_.clear();
+    for (int k : sys_.freeCoordinates()) names_.push_back(full[static_cast<std::size_t>(k)]);
+    for (int k : sys_.freeCoordinates()) names_.push_back("d" + full[static_cast<std::size_t>(k)]);
+  }
+
+  SimulationSystem& system() { return sys_; }
+  const SimulationOptions& options() const { return opt_; }
+  /// Names of the state components: phi_1.., psi_1.., l_i of elastic links, then d-prefixed rates.
+  const std::vector<std::string>& stateNames() const { return names_; }
+
+  /// Integrates from (q0, q̇0) (full coordinates; prescribed lengths are taken from their
+  /// Δl(t_start) instead). Calls on_sample at t_start, t_start + dt_out, …, t_end and at the
+  /// time of a failure or singularity (the last good state); returning false stops the run.
+  SimulationResult run(const Eigen::VectorXd& q0, const Eigen::VectorXd& qd0,
+                       const SampleCallback& on_sample) {
+    const auto wall0 = std::chrono::steady_clock::now();
+    SimulationResult res;
+    res.t_final = opt_.t_start;
+    for (const Actuator& a : sys_.actuators()) res.work.push_back({a.name, 0.0, 0.0});
+    auto finish = [&](SimulationResult& r) -> SimulationResult {
+      r.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+      return r;
+    };
+    const std::string bad = checkOptions(q0, qd0);
+    if (!bad.empty()) {
+      res.status = SimulationStatus::Failed;
+      res.flag_name = "BAD_INPUT";
+      res.message = bad;
+      return finish(res);
+    }
+
+    const int ns = sys_.nstate();
+    SUNContext ctx_raw = nullptr;
+    if (SUNContext_Create(nullptr, &ctx_raw) != 0) return fail(res, "SUNContext_Create failed", finish);
+    detail::SunPtr<SUNContext> ctx(ctx_raw);
+    detail::SunPtr<N_Vector> y(N_VNew_Serial(ns, ctx.get())), ytmp(N_VNew_Serial(ns, ctx.get())),
+        ewt(N_VNew_Serial(ns, ctx.get())), ele(N_VNew_Serial(ns, ctx.get()));
+    if (!y || !ytmp || !ewt || !ele) return fail(res, "N_VNew_Serial failed", finish);
+    double* yv = N_VGetArrayPointer(y.get());
+    {
+      Eigen::VectorXd q = q0, qd = qd0;
+      sys_.packState(q, qd, yv);
+    }
+    // The initial state must be regular and away from the chart's singularities.
+    std::vector<double> rw(static_cast<std::size_t>(ns));
+    if (!sys_.rhs(opt_.t_start, yv, rw.data()) || !allFinite(rw.data(), ns)) {
+      res.status = SimulationStatus::Failed;
+      res.flag_name = "BAD_INITIAL_STATE";
+      res.message = allFinite(rw.data(), ns)
+                        ? "the mass matrix is not positive definite at the initial state: " +
+                              singularityReport(opt_.t_start)
+                        : "the initial state gives " + describeNonFinite(opt_.t_start, yv, rw.data());
+      return finish(res);
+    }
+    const std::string sing = singularityCheck(opt_.t_start);
+    if (!sing.empty()) {
+      res.status = SimulationStatus::Singular;
+      res.flag_name = "SINGULAR";
+      res.message = sing;
+      return finish(res);
+    }
+
+    detail::CvodeMem cv;
+    cv.mem = CVodeCreate(opt_.method == SimulationOptions::Method::BDF ? CV_BDF : CV_ADAMS, ctx.get());
+    if (!cv.mem) return fail(res, "CVodeCreate failed", finish);
+    CVodeSetErrHandlerFn(cv.mem, &Simulator::errHandler, this);
+    int flag = CVodeInit(cv.mem, &Simulator::rhsFn, opt_.t_start, y.get());
+    if (flag == CV_SUCCESS) flag = CVodeSetUserData(cv.mem, this);
+    if (flag == CV_SUCCESS) {
+      if (!opt_.atol_vector.empty()) {
+        detail::SunPtr<N_Vector> av(N_VNew_Serial(ns, ctx.get()));
+        std::copy(opt_.atol_vector.begin(), opt_.atol_vector.end(), N_VGetArrayPointer(av.get()));
+        flag = CVodeSVtolerances(cv.mem, opt_.rtol, av.get());
+      } else {
+        flag = CVodeSStolerances(cv.mem, opt_.rtol, opt_.atol);
+      }
+    }
+    detail::SunPtr<SUNMatrix> A;
+    detail::SunPtr<SUNLinearSolver> LS;
+    detail::SunPtr<SUNNonlinearSolver> NLS;
+    if (flag == CV_SUCCESS && opt_.method == SimulationOptions::Method::BDF) {
+      A.reset(SUNDenseMatrix(ns, ns, ctx.get()));
+      LS.reset(SUNLinSol_Dense(y.get(), A.get(), ctx.get()));
+      if (!A || !LS) return fail(res, "dense matrix / linear solver creation failed", finish);
+      flag = CVodeSetLinearSolver(cv.mem, LS.get(), A.get());
+    } else if (flag == CV_SUCCESS) {
+      NLS.reset(SUNNonlinSol_FixedPoint(y.get(), 0, ctx.get()));
+      if (!NLS) return fail(res, "fixed-point solver creation failed", finish);
+      flag = CVodeSetNonlinearSolver(cv.mem, NLS.get());
+    }
+    if (flag == CV_SUCCESS) flag = CVodeSetMaxNumSteps(cv.mem, -1);  // budget enforced below
+    if (flag == CV_SUCCESS && opt_.max_step > 0) flag = CVodeSetMaxStep(cv.mem, opt_.max_step);
+    if (flag == CV_SUCCESS) flag = CVodeSetStopTime(cv.mem, opt_.t_end);
+    if (flag == CV_SUCCESS) flag = CVodeRootInit(cv.mem, 2 * sys_.model().nlinks(), &Simulator::rootFn);
+    if (flag == CV_SUCCESS) flag = CVodeSetMaxHnilWarns(cv.mem, -1);
+    if (flag != CV_SUCCESS) return fail(res, "CVODE setup failed: " + detail::flagName(flag) + " " + last_error_, finish);
+
+    // Energies and the first sample.
+    const double E0 = sampleEnergy(opt_.t_start, yv);
+    double work = 0.0, diss = 0.0;
+    long k_out = 0;
+    bool stop = !emit(on_sample, opt_.t_start, work, diss, E0, res);
+    double t = opt_.t_start;
+    long steps = 0;
+    while (!stop && t < opt_.t_end) {
+      if (steps >= opt_.max_steps) {
+        res.status = SimulationStatus::Failed;
+        res.flag_name = "CV_TOO_MUCH_WORK";
+        res.message = "the step budget (max_steps = " + std::to_string(opt_.max_steps) +
+                      ") ran out at t = " + detail::num(t) + " s";
+        break;
+      }
+      double tret = t;
+      nan_report_.clear();
+      flag = CVode(cv.mem, opt_.t_end, y.get(), &tret, CV_ONE_STEP);
+      ++steps;
+      if (flag < 0) {
+        res.status = SimulationStatus::Failed;
+        res.flag_name = detail::flagName(flag);
+        std::ostringstream m;
+        m << "CVODE failed at t = " << detail::num(t) << " s with " << res.flag_name << " ("
+          << detail::flagMeaning(flag) << ")";
+        if (!nan_report_.empty()) m << ": " << nan_report_;
+        else m << worstComponents(cv.mem, ewt.get(), ele.get());
+        res.message = m.str();
+        break;
+      }
+      // Work integrals and samples over (t, tret], split at each output time.
+      double a = t;
+      for (;;) {
+        const double t_next = outputTime(k_out + 1);
+        const bool is_output = k_out < lastOutput() &&
+                               (t_next <= tret + 1e-12 * opt_.dt_out || flag == CV_TSTOP_RETURN);
+        const double b = is_output ? std::min(t_next, tret) : tret;
+        integrateWork(cv.mem, ytmp.get(), a, b, work, diss, res);
+        a = b;
+        if (!is_output) break;
+        ++k_out;
+        CVodeGetDky(cv.mem, b, 0, ytmp.get());
+        if (!emit(on_sample, b, work, diss, E0, res, N_VGetArrayPointer(ytmp.get()))) {
+          stop = true;
+          break;
+        }
+      }
+      t = tret;
+      if (flag == CV_ROOT_RETURN) {
+        res.status = SimulationStatus::Singular;
+        res.flag_name = "SINGULAR";
+        sys_.expand(t, yv);
+        res.message = singularityReport(t);
+        emit(on_sample, t, work, diss, E0, res, yv);
+        break;
+      }
+    }
+    if (stop && res.status == SimulationStatus::Completed) {
+      res.status = SimulationStatus::Stopped;
+      res.flag_name = "STOPPED";
+      res.message = "stopped at t = " + detail::num(t) + " s";
+    }
+    res.t_final = t;
+    res.work_in = work;
+    res.dissipated = diss;
+    collectStats(cv.mem, res.stats);
+    return finish(res);
+  }
+
+ private:
+  template <typename F>
+  SimulationResult fail(SimulationResult& res, const std::string& what, F& finish) {
+    res.status = SimulationStatus::Failed;
+    res.flag_name = "SETUP";
+    res.message = what;
+    return finish(res);
+  }
+
+  std::string checkOptions(const Eigen::VectorXd& q0, const Eigen::VectorXd& qd0) const {
+    const int nq = sys_.model().nq();
+    if (q0.size() != nq || qd0.size() != nq) return "q0 and qd0 must have 3n = " + std::to_string(nq) + " entries";
+    if (!q0.allFinite() || !qd0.allFinite()) return "the initial state has non-finite values";
+    if (!(opt_.t_end > opt_.t_start)) return "t_end must be greater than t_start";
+    if (!(opt_.dt_out > 0)) return "dt_out must be > 0";
+    if (!(opt_.rtol > 0) || !(opt_.atol > 0)) return "rtol and atol must be > 0";
+    if (!opt_.atol_vector.empty() && static_cast<int>(opt_.atol_vector.size()) != sys_.nstate())
+      return "atol: expected " + std::to_string(sys_.nstate()) + " entries (one per state component)";
+    for (double a : opt_.atol_vector)
+      if (!(a > 0)) return "atol: every entry must be > 0";
+    if (!(opt_.max_steps > 0)) return "max_steps must be > 0";
+    return "";
+  }
+
+  /// Output times t_start + k dt_out, the last one clipped to t_end (k = 0..lastOutput()).
+  long lastOutput() const {
+    return static_cast<long>(std::ceil((opt_.t_end - opt_.t_start) / opt_.dt_out - 1e-9));
+  }
+  double outputTime(long k) const {
+    return k >= lastOutput() ? opt_.t_end : opt_.t_start + static_cast<double>(k) * opt_.dt_out;
+  }
+
+  static bool allFinite(const double* v, int n) {
+    for (int k = 0; k < n; ++k)
+      if (!std::isfinite(v[k])) return false;
+    return true;
+  }
+
+  std::string linkLabel(int i) const {
+    std::string s = "link " + std::to_string(i + 1);
+    if (!sys_.model().link(i).name.empty()) s += " '" + sys_.model().link(i).name + "'";
+    return s;
+  }
+
+  /// Root functions (docs/simulation.md §4): cos²ψ_i − margin², l_i − margin·l0_i.
+  void roots(double t, const double* y, double* g) {
+    sys_.expand(t, y);
+    const Model& m = sys_.model();
+    const double c2 = opt_.cos_psi_margin * opt_.cos_psi_margin;
+    for (int i = 0; i < m.nlinks(); ++i) {
+      const double c = std::cos(sys_.q()[m.idxPsi(i)]);
+      g[i] = c * c - c2;
+      g[m.nlinks() + i] = sys_.q()[m.idxLength(i)] - opt_.length_margin * m.link(i).rest_length;
+    }
+  }
+
+  std::string singularityCheck(double t) {
+    std::vector<double> g(static_cast<std::size_t>(2 * sys_.model().nlinks()));
+    std::vector<double> y(static_cast<std::size_t>(sys_.nstate()));
+    sys_.packState(sys_.q(), sys_.qd(), y.data());
+    roots(t, y.data(), g.data());
+    for (double v : g)
+      if (!(v > 0)) return singularityReport(t);
+    return "";
+  }
+
+  std::string singularityReport(double t) const {
+    const Model& m = sys_.model();
+    std::ostringstream s;
+    bool any = false;
+    for (int i = 0; i < m.nlinks(); ++i) {
+      const double psi = sys_.q()[m.idxPsi(i)], l = sys_.q()[m.idxLength(i)];
+      if (!(std::abs(std::cos(psi)) > opt_.cos_psi_margin * (1 + 1e-6))) {
+        s << (any ? "; " : "") << linkLabel(i) << " reached |cos psi| = " << detail::num(std::abs(std::cos(psi)))
+          << " (psi = " << detail::num(psi) << " rad) at t = " << detail::num(t)
+          << " s: the link is along the z axis, where the angle chart (phi, psi) is singular;"
+             " orient the model so that typical poses keep away from psi = +-pi/2 (e.g. gravity "
+             "along -x for hanging legs, docs/simulation.md 4)";
+        any = true;
+      }
+      if (!(l > opt_.length_margin * m.link(i).rest_length * (1 + 1e-6))) {
+        s << (any ? "; " : "") << linkLabel(i) << " length fell to " << detail::num(l) << " m (< "
+          << opt_.length_margin << " l0) at t = " << detail::num(t) << " s";
+        any = true;
+      }
+    }
+    return any ? s.str() : "no coordinate singularity found";
+  }
+
+  double sampleEnergy(double t, const double* y) {
+    std::vector<double> yd(static_cast<std::size_t>(sys_.nstate()));
+    sys_.rhs(t, y, yd.data());
+    return sys_.kinetic() + sys_.potential();
+  }
+
+  /// Evaluates the system at (t, y) (y = nullptr: as left by the last rhs), calls back.
+  bool emit(const SampleCallback& cb, double t, double work, double diss, double E0,
+            SimulationResult& res, const double* y = nullptr) {
+    if (y) {
+      std::vector<double>& yd = scratch_;
+      yd.resize(static_cast<std::size_t>(sys_.nstate()));
+      sys_.rhs(t, y, yd.data());
+      ++res.stats.output_evals;
+    }
+    sys_.actuatorOutputs();
+    forwardKinematics(sys_.model(), sys_.data(), sys_.q(), sys_.qd());
+    const double T = sys_.kinetic(), V = sys_.potential(), E = T + V;
+    res.max_energy_residual = std::max(res.max_energy_residual, std::abs(E - E0 - work + diss));
+    res.t_final = t;
+    if (!cb) return true;
+    SimulationSample s{t, sys_, T, V, E, work, diss};
+    return cb(s);
+  }
+
+  /// Gauss–Legendre (3 points) of the input powers and the dissipation over [a, b] along
+  /// CVODE's interpolant of the last step.
+  void integrateWork(void* mem, N_Vector ytmp, double a, double b, double& work, double& diss,
+                     SimulationResult& res) {
+    if (!(b > a)) return;
+    static const double x[3] = {-0.7745966692414834, 0.0, 0.7745966692414834};
+    static const double w[3] = {5.0 / 9.0, 8.0 / 9.0, 5.0 / 9.0};
+    const double half = 0.5 * (b - a), mid = 0.5 * (a + b);
+    scratch_.resize(static_cast<std::size_t>(sys_.nstate()));
+    for (int k = 0; k < 3; ++k) {
+      const double tk = mid + half * x[k];
+      CVodeGetDky(mem, tk, 0, ytmp);
+      sys_.rhs(tk, N_VGetArrayPointer(ytmp), scratch_.data());
+      ++res.stats.output_evals;
+      sys_.actuatorOutputs();
+      const auto& P = sys_.actuatorPowers();
+      for (Eigen::Index j = 0; j < P.size(); ++j) {
+        const double e = half * w[k] * P[j];
+        (e > 0 ? res.work[static_cast<std::size_t>(j)].positive : res.work[static_cast<std::size_t>(j)].negative) += e;
+        work += e;
+      }
+      diss += half * w[k] * sys_.dissipation();
+    }
+  }
+
+  std::string worstComponents(void* mem, N_Vector ewt, N_Vector ele) const {
+    if (CVodeGetErrWeights(mem, ewt) != CV_SUCCESS || CVodeGetEstLocalErrors(mem, ele) != CV_SUCCESS) return "";
+    const double* w = N_VGetArrayPointer(ewt);
+    const double* e = N_VGetArrayPointer(ele);
+    std::vector<std::pair<double, int>> v;
+    for (int k = 0; k < sys_.nstate(); ++k) v.push_back({std::abs(w[k] * e[k]), k});
+    std::sort(v.begin(), v.end(), [](auto& p, auto& q) { return p.first > q.first; });
+    std::ostringstream s;
+    s << "; largest weighted local errors:";
+    for (std::size_t k = 0; k < std::min<std::size_t>(3, v.size()); ++k)
+      s << (k ? "," : "") << " " << names_[static_cast<std::size_t>(v[k].second)] << " (" << detail::num(v[k].first) << ")";
+    if (!last_error_.empty()) s << "; CVODE: " << last_error_;
+    return s.str();
+  }
+
+  static void collectStats(void* mem, SimulationStats& s) {
+    CVodeGetNumSteps(mem, &s.steps);
+    CVodeGetNumRhsEvals(mem, &s.rhs_evals);
+    CVodeGetNumErrTestFails(mem, &s.err_test_fails);
+    CVodeGetNumNonlinSolvIters(mem, &s.nonlin_iters);
+    CVodeGetNumNonlinSolvConvFails(mem, &s.nonlin_conv_fails);
+    CVodeGetNumGEvals(mem, &s.root_evals);
+    if (CVodeGetNumJacEvals(mem, &s.jac_evals) != CV_SUCCESS) s.jac_evals = 0;
+    if (CVodeGetNumLinRhsEvals(mem, &s.lin_rhs_evals) != CV_SUCCESS) s.lin_rhs_evals = 0;
+  }
+
+  std::string describeNonFinite(double t, const double* y, const double* ydot) const {
+    std::ostringstream s;
+    s << "non-finite value at t = " << detail::num(t) << " s in";
+    int shown = 0;
+    for (int k = 0; k < sys_.nstate() && shown < 4; ++k) {
+      const std::string& nm = names_[static_cast<std::size_t>(k)];
+      if (!std::isfinite(y[k])) {
+        s << " " << nm << " = " << y[k];
+        ++shown;
+      } else if (ydot && !std::isfinite(ydot[k])) {
+        s << " d/dt " << nm << " = " << ydot[k];
+        ++shown;
+      }
+    }
+    return s.str();
+  }
+
+  static int rhsFn(double t, N_Vector y, N_Vector ydot, void* user) {
+    auto* self = static_cast<Simulator*>(user);
+    const double* yv = N_VGetArrayPointer(y);
+    double* yd = N_VGetArrayPointer(ydot);
+    const int ns = self->sys_.nstate();
+    if (!allFinite(yv, ns)) {
+      self->nan_report_ = self->describeNonFinite(t, yv, nullptr);
+      return -1;  // unrecoverable: a NaN never goes away by reducing the step
+    }
+    if (!self->sys_.rhs(t, yv, yd)) return 1;  // M not positive definite: try a smaller step
+    if (!allFinite(yd, ns)) {
+      self->nan_report_ = self->describeNonFinite(t, yv, yd);
+      return -1;
+    }
+    return 0;
+  }
+
+  static int rootFn(double t, N_Vector y, double* g, void* user) {
+    auto* self = static_cast<Simulator*>(user);
+    const double* yv = N_VGetArrayPointer(y);
+    self->roots(t, yv, g);
+    // CVODE's root finder can loop forever on NaN: fail instead.
+    if (!allFinite(g, 2 * self->sys_.model().nlinks())) {
+      self->nan_report_ = self->describeNonFinite(t, yv, nullptr) + " (in a root function)";
+      return -1;
+    }
+    return 0;
+  }
+
+  static void errHandler(int, const char* module, const char* function, char* msg, void* user) {
+    auto* self = static_cast<Simulator*>(user);
+    self->last_error_ = std::string(module ? module : "") + "/" + (function ? function : "") + ": " + (msg ? msg : "");
+  }
+
+  SimulationSystem sys_;
+  SimulationOptions opt_;
+  std::vector<std::string> names_;
+  std::vector<double> scratch_;
+  std::string nan_report_, last_error_;
+};
+
+}  // namespace exodyn

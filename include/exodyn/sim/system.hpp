@@ -1,0 +1,216 @@
+// exodyn — the system a simulation integrates: the model under its inputs, reduced to the
+// free coordinates when some lengths are prescribed (docs/simulation.md §1–§3).
+//
+// Eigen only (no SUNDIALS): the right-hand side, the actuator forces and powers, and the
+// energies. Allocation-free after construction.
+#pragma once
+
+#include <Eigen/Cholesky>
+#include <Eigen/Core>
+
+#include <cmath>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "exodyn/dynamics.hpp"
+#include "exodyn/energy.hpp"
+#include "exodyn/inputs.hpp"
+#include "exodyn/model.hpp"
+
+namespace exodyn {
+
+/// One source of work on the system: a torque on an angle, an axial force on an elastic
+/// length, or the actuator that imposes a prescribed length.
+struct Actuator {
+  enum class Kind { TorquePhi, TorquePsi, AxialForce, PrescribedLength };
+  Kind kind;
+  int link;          ///< 0-based
+  int coordinate;    ///< index in q
+  std::string name;  ///< column name: M_phi_2, M_psi_2, Fa_2, F_2 (links from 1)
+};
+
+class SimulationSystem {
+ public:
+  using Vector = Eigen::VectorXd;
+  using Matrix = Eigen::MatrixXd;
+
+  /// `inputs` has one entry per link. Throws std::invalid_argument on a size mismatch.
+  SimulationSystem(const Model& model, std::vector<LinkInputs> inputs)
+      : model_(withoutPrescribedSprings(model, inputs)), inputs_(std::move(inputs)), data_(model_) {
+    const int n = model_.nlinks();
+    if (static_cast<int>(inputs_.size()) != n)
+      throw std::invalid_argument("inputs: expected one entry per link (" + std::to_string(n) +
+                                  "), found " + std::to_string(inputs_.size()));
+    for (int k = 0; k < 2 * n; ++k) free_.push_back(k);  // every angle is free
+    for (int i = 0; i < n; ++i) {
+      if (prescribed(i))
+        prescribed_.push_back(i);
+      else
+        free_.push_back(model_.idxLength(i));
+    }
+    // Actuators in link order: torques, then the axial force or the length actuator.
+    for (int i = 0; i < n; ++i) {
+      const std::string id = std::to_string(i + 1);
+      const LinkInputs& in = inputs_[static_cast<std::size_t>(i)];
+      if (!in.torque_phi.isZero())
+        actuators_.push_back({Actuator::Kind::TorquePhi, i, model_.idxPhi(i), "M_phi_" + id});
+      if (!in.torque_psi.isZero())
+        actuators_.push_back({Actuator::Kind::TorquePsi, i, model_.idxPsi(i), "M_psi_" + id});
+      if (prescribed(i))
+        actuators_.push_back({Actuator::Kind::PrescribedLength, i, model_.idxLength(i), "F_" + id});
+      else if (!in.axial_force.isZero())
+        actuators_.push_back({Actuator::Kind::AxialForce, i, model_.idxLength(i), "Fa_" + id});
+    }
+    const int nq = model_.nq(), nf = nfree();
+    q_.setZero(nq);
+    qd_.setZero(nq);
+    qdd_.setZero(nq);
+    Q_.setZero(nq);
+    Mff_.setZero(nf, nf);
+    rhs_f_.setZero(nf);
+    llt_ = Eigen::LLT<Matrix>(nf);
+    power_.setZero(static_cast<Eigen::Index>(actuators_.size()));
+    force_.setZero(static_cast<Eigen::Index>(actuators_.size()));
+  }
+
+  /// The model actually integrated: prescribed links have their spring and damper removed.
+  const Model& model() const { return model_; }
+  const std::vector<LinkInputs>& inputs() const { return inputs_; }
+  bool prescribed(int i) const {
+    return inputs_[static_cast<std::size_t>(i)].length_mode == LengthMode::Prescribed;
+  }
+  /// Indices into q of the free coordinates, in state order (angles, then elastic lengths).
+  const std::vector<int>& freeCoordinates() const { return free_; }
+  const std::vector<int>& prescribedLinks() const { return prescribed_; }
+  const std::vector<Actuator>& actuators() const { return actuators_; }
+  int nfree() const { return static_cast<int>(free_.size()); }
+  /// State y = [q_f; q̇_f].
+  int nstate() const { return 2 * nfree(); }
+
+  /// The state of the full coordinates (q, q̇): the free part of both.
+  void packState(const Vector& q, const Vector& qd, double* y) const {
+    const int nf = nfree();
+    for (int k = 0; k < nf; ++k) {
+      y[k] = q[free_[static_cast<std::size_t>(k)]];
+      y[nf + k] = qd[free_[static_cast<std::size_t>(k)]];
+    }
+  }
+
+  /// Full q, q̇ and the prescribed q̈ at time t from the state (into q(), qd(), qdd()).
+  void expand(double t, const double* y) {
+    const int nf = nfree();
+    for (int k = 0; k < nf; ++k) {
+      q_[free_[static_cast<std::size_t>(k)]] = y[k];
+      qd_[free_[static_cast<std::size_t>(k)]] = y[nf + k];
+    }
+    for (int i : prescribed_) {
+      double dl = 0, dld = 0, dldd = 0;
+      inputs_[static_cast<std::size_t>(i)].delta_length.eval(t, dl, dld, dldd);
+      const int r = model_.idxLength(i);
+      q_[r] = model_.link(i).rest_length + dl;
+      qd_[r] = dld;
+      qdd_[r] = dldd;
+    }
+  }
+
+  /// Right-hand side ẏ = [q̇_f; q̈_f] with M_ff q̈_f = Q_f − h_f − M_fp q̈_p (docs/simulation.md
+  /// §3). Leaves q, q̇, q̈, Q, M, h in place for the outputs. Returns false when M_ff is not
+  /// positive definite (a coordinate singularity) — the caller treats that as recoverable.
+  bool rhs(double t, const double* y, double* ydot) {
+    expand(t, y);
+    generalizedForces(t);
+    massMatrix(model_, data_, q_);
+    bias(model_, data_, q_, qd_);
+    const int nf = nfree();
+    for (int a = 0; a < nf; ++a) {
+      const int ra = free_[static_cast<std::size_t>(a)];
+      double r = Q_[ra] - data_.h[ra];
+      for (int i : prescribed_) r -= data_.M(ra, model_.idxLength(i)) * qdd_[model_.idxLength(i)];
+      rhs_f_[a] = r;
+      for (int b = 0; b < nf; ++b) Mff_(a, b) = data_.M(ra, free_[static_cast<std::size_t>(b)]);
+    }
+    llt_.compute(Mff_);
+    if (llt_.info() != Eigen::Success) return false;
+    llt_.solveInPlace(rhs_f_);
+    for (int k = 0; k < nf; ++k) {
+      const int r = free_[static_cast<std::size_t>(k)];
+      qdd_[r] = rhs_f_[k];
+      ydot[k] = qd_[r];
+      ydot[nf + k] = rhs_f_[k];
+    }
+    return true;
+  }
+
+  /// After rhs(): the actuators' forces (data for the CSV) and powers Q_a q̇_a. The force
+  /// of a prescribed length is F_i = (M q̈ + h)_{l_i}, the link's spring and damper being
+  /// absent from model() (docs/simulation.md §3.2).
+  void actuatorOutputs() {
+    for (std::size_t a = 0; a < actuators_.size(); ++a) {
+      const Actuator& act = actuators_[a];
+      double f;
+      if (act.kind == Actuator::Kind::PrescribedLength)
+        f = data_.M.row(act.coordinate).dot(qdd_) + data_.h[act.coordinate];
+      else
+        f = Q_[act.coordinate];
+      force_[static_cast<Eigen::Index>(a)] = f;
+      power_[static_cast<Eigen::Index>(a)] = f * qd_[act.coordinate];
+    }
+  }
+
+  /// Power dissipated by the dampers of the elastic links, Σ c_i l̇_i².
+  double dissipation() const {
+    double d = 0.0;
+    for (int i = 0; i < model_.nlinks(); ++i) {
+      const double ld = qd_[model_.idxLength(i)];
+      d += model_.link(i).damping * ld * ld;
+    }
+    return d;
+  }
+
+  double kinetic() { return kineticEnergy(model_, data_, q_, qd_); }
+  double potential() { return potentialEnergy(model_, data_, q_); }
+
+  const Vector& q() const { return q_; }
+  const Vector& qd() const { return qd_; }
+  const Vector& qdd() const { return qdd_; }
+  const Vector& Q() const { return Q_; }
+  const Vector& actuatorForces() const { return force_; }
+  const Vector& actuatorPowers() const { return power_; }
+  Data& data() { return data_; }
+
+ private:
+  static Model withoutPrescribedSprings(const Model& model, const std::vector<LinkInputs>& inputs) {
+    Model m = model;
+    for (int i = 0; i < m.nlinks() && i < static_cast<int>(inputs.size()); ++i)
+      if (inputs[static_cast<std::size_t>(i)].length_mode == LengthMode::Prescribed) {
+        Link L = m.link(i);
+        L.stiffness = 0.0;
+        L.damping = 0.0;
+        m.setLink(i, L);
+      }
+    return m;
+  }
+
+  /// Q from the inputs at (t, q, q̇); the prescribed rows stay zero.
+  void generalizedForces(double t) {
+    for (int i = 0; i < model_.nlinks(); ++i) {
+      const LinkInputs& in = inputs_[static_cast<std::size_t>(i)];
+      const int f = model_.idxPhi(i), p = model_.idxPsi(i), r = model_.idxLength(i);
+      Q_[f] = in.torque_phi.value(t, q_[f], qd_[f]);
+      Q_[p] = in.torque_psi.value(t, q_[p], qd_[p]);
+      Q_[r] = prescribed(i) ? 0.0 : in.axial_force.value(t);
+    }
+  }
+
+  Model model_;
+  std::vector<LinkInputs> inputs_;
+  Data data_;
+  std::vector<int> free_, prescribed_;
+  std::vector<Actuator> actuators_;
+  Vector q_, qd_, qdd_, Q_, rhs_f_, power_, force_;
+  Matrix Mff_;
+  Eigen::LLT<Matrix> llt_;
+};
+
+}  // namespace exodyn

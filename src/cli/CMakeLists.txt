@@ -1,0 +1,50 @@
+# exosim: the command-line simulator (docs/config.md).
+#
+#   exosim_core  static library: config loading, diagnostics, eval, JSON writing
+#                (links exodyn::exodyn and yaml-cpp; include directory src/cli)
+#   exosim       the executable (CLI11), written to CMAKE_RUNTIME_OUTPUT_DIRECTORY
+#
+# Expects the including project to define the target exodyn::exodyn.
+
+if(NOT TARGET exodyn::exodyn)
+  message(FATAL_ERROR "src/cli needs the target exodyn::exodyn (defined by the top-level CMakeLists.txt)")
+endif()
+
+find_package(yaml-cpp REQUIRED)
+find_package(CLI11 2 CONFIG REQUIRED)
+
+# yaml-cpp 0.7 (Debian 12) exports the target `yaml-cpp`; 0.8 `yaml-cpp::yaml-cpp`.
+if(TARGET yaml-cpp::yaml-cpp)
+  set(EXOSIM_YAML_TARGET yaml-cpp::yaml-cpp)
+else()
+  set(EXOSIM_YAML_TARGET yaml-cpp)
+endif()
+
+set(EXOSIM_WARNINGS
+  $<$<CXX_COMPILER_ID:GNU,Clang,AppleClang>:-Wall -Wextra -Wpedantic -Wshadow>)
+
+add_library(exosim_core STATIC
+  config.cpp
+  diagnostics.cpp
+  eval.cpp
+  json.cpp
+  key_path.cpp
+  schema.cpp
+)
+target_include_directories(exosim_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(exosim_core PUBLIC exodyn::exodyn PRIVATE ${EXOSIM_YAML_TARGET})
+target_compile_features(exosim_core PUBLIC cxx_std_17)
+target_compile_options(exosim_core PRIVATE ${EXOSIM_WARNINGS})
+
+add_executable(exosim
+  main.cpp
+  eval_command.cpp
+)
+target_link_libraries(exosim PRIVATE exosim_core CLI11::CLI11)
+target_compile_options(exosim PRIVATE ${EXOSIM_WARNINGS})
+if(DEFINED yaml-cpp_VERSION)
+  target_compile_definitions(exosim PRIVATE EXOSIM_YAML_CPP_VERSION="${yaml-cpp_VERSION}")
+endif()
+
+include(GNUInstallDirs)
+install(TARGETS exosim RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

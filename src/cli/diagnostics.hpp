@@ -1,0 +1,86 @@
+// exosim — located messages about a config: `file:line:col: key.path: message`
+// (docs/config.md, "Errors").
+#pragma once
+
+#include <cstddef>
+#include <iosfwd>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "key_path.hpp"
+
+namespace exosim {
+
+/// A position in a source file, 1-based; line 0 means "unknown" (e.g. a value that does
+/// not come from the file).
+struct SourceMark {
+  int line = 0;
+  int column = 0;
+  bool known() const { return line > 0; }
+};
+
+/// One message. `path` is a KeyPath::str() or empty (e.g. a syntax error).
+struct Diagnostic {
+  SourceMark mark;
+  std::string path;
+  std::string message;
+};
+
+/// "file:line:col: path: message" (parts that are unknown are left out).
+std::string formatDiagnostic(const std::string& source, const Diagnostic& d);
+
+/// Every message about one source, collected rather than thrown: the loader reports all
+/// it finds and the caller prints them sorted by position.
+class Diagnostics {
+ public:
+  explicit Diagnostics(std::string source = "") : source_(std::move(source)) {}
+
+  void error(SourceMark mark, const std::string& path, const std::string& message) {
+    items_.push_back({mark, path, message});
+  }
+  void error(SourceMark mark, const KeyPath& path, const std::string& message) {
+    error(mark, path.str(), message);
+  }
+
+  bool empty() const { return items_.empty(); }
+  std::size_t size() const { return items_.size(); }
+  const std::string& source() const { return source_; }
+
+  /// Sorted by line, then column (messages without a position last); exact repeats dropped.
+  std::vector<Diagnostic> sorted() const;
+  /// The sorted messages, formatted, one a line.
+  std::vector<std::string> lines() const;
+  void print(std::ostream& os) const;
+
+ private:
+  std::string source_;
+  std::vector<Diagnostic> items_;
+};
+
+/// Where each value of a loaded config came from, by key path: the mark of the value, or,
+/// for a key that was left out (defaulted), nothing — find() then answers with the mark of
+/// the nearest enclosing map that is in the file.
+class SourceMarks {
+ public:
+  void set(const KeyPath& path, SourceMark mark) {
+    if (mark.known()) marks_[path.str()] = mark;
+  }
+  /// The mark of `path`, else of its nearest ancestor; unknown if none is recorded.
+  SourceMark find(const KeyPath& path) const;
+  /// True if `path` itself was in the file.
+  bool contains(const KeyPath& path) const { return marks_.count(path.str()) != 0; }
+
+ private:
+  std::map<std::string, SourceMark> marks_;
+};
+
+/// Damerau–Levenshtein distance (optimal string alignment), case-insensitive.
+std::size_t editDistance(const std::string& a, const std::string& b);
+
+/// The candidate the misspelt `word` most likely meant, or "" if none is close: the
+/// nearest by edit distance if close enough for the word's length, else the only
+/// candidate containing the word (e.g. "length" -> "rest_length").
+std::string didYouMean(const std::string& word, const std::vector<std::string>& candidates);
+
+}  // namespace exosim

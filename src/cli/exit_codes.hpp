@@ -1,0 +1,20 @@
+// exosim — exit codes (docs/config.md, "Exit codes"; shown by --help).
+#pragma once
+
+namespace exosim {
+
+constexpr int kExitOk = 0;          ///< success
+constexpr int kExitInternal = 1;    ///< an internal error (a bug)
+constexpr int kExitUsage = 2;       ///< bad usage or bad config (messages on stderr)
+constexpr int kExitSimulation = 3;  ///< the simulation failed (`run`, issue 3)
+constexpr int kExitIo = 4;          ///< an input could not be read or an output not written
+
+constexpr const char* kExitCodesHelp =
+    "Exit codes:\n"
+    "  0  success\n"
+    "  1  an internal error (a bug in exosim: please report it)\n"
+    "  2  bad usage or bad config (messages on stderr, nothing on stdout)\n"
+    "  3  the simulation failed\n"
+    "  4  an input file could not be read or an output could not be written\n";
+
+}  // namespace exosim

@@ -1,0 +1,77 @@
+// exosim — the command-line simulator of exodyn (docs/config.md).
+#include <CLI/CLI.hpp>
+#include <Eigen/Core>
+
+#include <algorithm>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include <exodyn/version.hpp>
+
+#include "commands.hpp"
+#include "diagnostics.hpp"
+#include "exit_codes.hpp"
+
+#ifndef EXOSIM_YAML_CPP_VERSION
+#define EXOSIM_YAML_CPP_VERSION "unknown"
+#endif
+
+namespace {
+
+std::string versionText() {
+  return std::string("exosim ") + EXODYN_VERSION_STRING + "\n" +   //
+         "exodyn " + EXODYN_VERSION_STRING + "\n" +                //
+         "Eigen " + std::to_string(EIGEN_WORLD_VERSION) + "." +    //
+         std::to_string(EIGEN_MAJOR_VERSION) + "." + std::to_string(EIGEN_MINOR_VERSION) + "\n" +
+         "yaml-cpp " + EXOSIM_YAML_CPP_VERSION + "\n" +  //
+         "CLI11 " + CLI11_VERSION;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{
+      "exosim: the equations of motion of spatial rod systems with links of variable length "
+      "(exodyn)",
+      "exosim"};
+  app.set_version_flag("--version", versionText(), "Print the versions of exosim and its libraries");
+  app.require_subcommand(1);
+  app.footer(std::string("Run 'exosim SUBCOMMAND --help' for a subcommand's options.\n\n") +
+             exosim::kExitCodesHelp);
+
+  // One entry per subcommand (issue 3/4: run, validate, equations, template).
+  const std::vector<exosim::CommandAction> commands = {
+      exosim::addEvalCommand(app),
+  };
+
+  // CLI11 would call an unknown subcommand a missing one; name it, with a suggestion.
+  if (argc > 1 && argv[1][0] != '-') {
+    std::vector<std::string> names;
+    for (const CLI::App* sub : app.get_subcommands({})) names.push_back(sub->get_name());
+    const std::string word = argv[1];
+    if (std::find(names.begin(), names.end(), word) == names.end()) {
+      std::string msg = "exosim: unknown subcommand '" + word + "'";
+      const std::string guess = exosim::didYouMean(word, names);
+      if (!guess.empty()) msg += "; did you mean '" + guess + "'?";
+      std::cerr << msg << "\nRun with --help for more information.\n";
+      return exosim::kExitUsage;
+    }
+  }
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    // --help and --version print to stdout and succeed; any other parse error is bad usage.
+    return app.exit(e) == 0 ? exosim::kExitOk : exosim::kExitUsage;
+  }
+  try {
+    for (const auto& run : commands) {
+      const int rc = run();
+      if (rc >= 0) return rc;
+    }
+  } catch (const std::exception& e) {
+    std::cerr << "exosim: internal error: " << e.what() << '\n';
+    return exosim::kExitInternal;
+  }
+  return exosim::kExitUsage;
+}

@@ -1,0 +1,100 @@
+# exodyn's tests, named by group: unit.*, headers.*, install.*, repo.*, and cli.* (tests/cli);
+# each group but cli.* is also a label. Benchmarks (bench/, later) get the label bench, which
+# the README's test command excludes (-LE bench).
+
+find_package(Catch2 REQUIRED)  # 2.13: <catch2/catch.hpp>, Catch.cmake
+find_package(yaml-cpp REQUIRED)
+include(Catch)
+if(TARGET yaml-cpp::yaml-cpp)  # yaml-cpp >= 0.8
+  set(EXODYN_YAML_TARGET yaml-cpp::yaml-cpp)
+else()                         # Debian 12's 0.7
+  set(EXODYN_YAML_TARGET yaml-cpp)
+endif()
+
+# ---- unit tests: one Catch2 binary, one CTest test per TEST_CASE ------------------------
+# tests/unit/test_sim*.cpp test exodyn::sim: built only with it (EXODYN_WITH_SIM).
+file(GLOB EXODYN_UNIT_TEST_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/unit/test_*.cpp")
+if(NOT TARGET exodyn_sim)
+  list(FILTER EXODYN_UNIT_TEST_SOURCES EXCLUDE REGEX "/test_sim[^/]*\\.cpp$")
+endif()
+add_executable(exodyn_unit_tests unit/main.cpp ${EXODYN_UNIT_TEST_SOURCES})
+target_link_libraries(exodyn_unit_tests PRIVATE exodyn::exodyn Catch2::Catch2 ${EXODYN_YAML_TARGET})
+if(TARGET exodyn_sim)
+  target_link_libraries(exodyn_unit_tests PRIVATE exodyn::sim)
+endif()
+if(TARGET exosim_core)
+  target_link_libraries(exodyn_unit_tests PRIVATE exosim_core)
+endif()
+target_compile_definitions(exodyn_unit_tests PRIVATE
+  EXODYN_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
+catch_discover_tests(exodyn_unit_tests TEST_PREFIX "unit." PROPERTIES LABELS unit)
+
+# ---- every public header compiles on its own --------------------------------------------
+# One generated translation unit per header, each including it twice (include guard).
+# Headers under exodyn/sim/ need SUNDIALS: checked with exodyn::sim when it is built.
+file(GLOB_RECURSE EXODYN_PUBLIC_HEADERS CONFIGURE_DEPENDS
+     RELATIVE "${PROJECT_SOURCE_DIR}/include" "${PROJECT_SOURCE_DIR}/include/exodyn/*.hpp")
+if(NOT TARGET exodyn_sim)
+  list(FILTER EXODYN_PUBLIC_HEADERS EXCLUDE REGEX "^exodyn/sim/")
+endif()
+set(_header_tus)
+foreach(header IN LISTS EXODYN_PUBLIC_HEADERS)
+  string(MAKE_C_IDENTIFIER "${header}" _id)
+  set(_tu "${CMAKE_CURRENT_BINARY_DIR}/header_check/${_id}.cpp")
+  set(_content "#include <${header}>\n#include <${header}>\n")
+  set(_old "")
+  if(EXISTS "${_tu}")
+    file(READ "${_tu}" _old)
+  endif()
+  if(NOT _old STREQUAL _content)  # rewrite only on change: no needless rebuilds
+    file(WRITE "${_tu}" "${_content}")
+  endif()
+  list(APPEND _header_tus "${_tu}")
+endforeach()
+add_library(exodyn_header_check OBJECT ${_header_tus})
+target_link_libraries(exodyn_header_check PRIVATE exodyn::exodyn)
+if(TARGET exodyn_sim)
+  target_link_libraries(exodyn_header_check PRIVATE exodyn::sim)
+endif()
+# Built with everything else; the test makes a broken header show up in ctest too.
+add_test(NAME headers.self_contained
+         COMMAND "${CMAKE_COMMAND}" --build "${PROJECT_BINARY_DIR}" --target exodyn_header_check
+                 --config $<CONFIG>)
+set_tests_properties(headers.self_contained PROPERTIES LABELS headers)
+
+# ---- install the build, then build and run a downstream project against it --------------
+add_test(NAME install.consumer
+         COMMAND "${CMAKE_COMMAND}"
+                 -DEXODYN_BINARY_DIR=${PROJECT_BINARY_DIR}
+                 -DEXODYN_VERSION=${PROJECT_VERSION}
+                 -DCONSUMER_SOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/install/consumer
+                 -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install_test
+                 -DCONFIG=$<CONFIG>
+                 "-DGENERATOR=${CMAKE_GENERATOR}"
+                 -DCXX_COMPILER=${CMAKE_CXX_COMPILER}
+                 -DEigen3_DIR=${Eigen3_DIR}
+                 -DWITH_SIM=$<TARGET_EXISTS:exodyn_sim>
+                 -DSUNDIALS_DIR=${SUNDIALS_DIR}
+                 -P "${CMAKE_CURRENT_SOURCE_DIR}/install/run_install_test.cmake")
+set_tests_properties(install.consumer PROPERTIES LABELS install TIMEOUT 300)
+# Both read the build tree through cmake: never at the same time.
+set_tests_properties(headers.self_contained install.consumer PROPERTIES RESOURCE_LOCK exodyn_build_tree)
+
+# ---- the README cannot drift from .ci/run, the consumer's main.cpp and the headers ------
+add_test(NAME repo.readme_in_sync
+         COMMAND "${CMAKE_COMMAND}" -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+                 -P "${PROJECT_SOURCE_DIR}/cmake/exodynRepoChecks.cmake")
+set_tests_properties(repo.readme_in_sync PROPERTIES LABELS repo)
+
+# README.md's RUN command, less its setup: exosim eval examples/one_link.yaml, from the root.
+if(TARGET exosim)
+  add_test(NAME repo.readme_run_command
+           COMMAND exosim eval examples/one_link.yaml
+           WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}")
+  set_tests_properties(repo.readme_run_command PROPERTIES LABELS repo)
+endif()
+
+# ---- the CLI's tests (tests/cli, owned by the CLI) --------------------------------------
+if(EXODYN_BUILD_CLI AND EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/cli/CMakeLists.txt")
+  add_subdirectory(cli)
+endif()

@@ -1,0 +1,128 @@
+// The simulator against reference trajectories integrated independently: the SymPy
+// oracle's equations integrated by SciPy's DOP853 at 1e-13 (tools/oracle/gen_trajectories.py,
+// data in tests/data/trajectories). Every sample must agree to 1e-7: q, q̇, and the axial
+// forces F_i of prescribed links (relative to their magnitude), energies too.
+#include <catch2/catch.hpp>
+
+#include <yaml-cpp/yaml.h>
+
+#include <fstream>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "exodyn/sim/simulator.hpp"
+#include "test_support.hpp"
+
+namespace {
+
+const std::string kDir = std::string(EXODYN_TEST_DATA_DIR) + "/trajectories/";
+
+Eigen::VectorXd vec(const YAML::Node& n) {
+  Eigen::VectorXd v(static_cast<Eigen::Index>(n.size()));
+  for (std::size_t k = 0; k < n.size(); ++k) v[static_cast<Eigen::Index>(k)] = n[k].as<double>();
+  return v;
+}
+
+exodyn::Signal signal(const YAML::Node& s) {
+  const auto kind = s["kind"].as<std::string>();
+  if (kind == "constant") return exodyn::Signal::constant(s["value"].as<double>());
+  REQUIRE(kind == "sine");
+  return exodyn::Signal::sine(s["offset"].as<double>(), s["amplitude"].as<double>(),
+                              s["omega"].as<double>(), s["phase"].as<double>());
+}
+
+exodyn::Torque torque(const YAML::Node& s) {
+  if (s["kind"].as<std::string>() == "pd")
+    return exodyn::Torque::pd(signal(s["reference"]), s["kp"].as<double>(), s["kd"].as<double>());
+  return exodyn::Torque::open(signal(s));
+}
+
+std::vector<std::string> caseNames() {
+  std::ifstream in(kDir + "cases.txt");
+  std::vector<std::string> names;
+  for (std::string line; std::getline(in, line);)
+    if (!line.empty() && line[0] != '#') names.push_back(line);
+  return names;
+}
+
+}  // namespace
+
+TEST_CASE("trajectories: reference cases cover springs, forcing and prescribed lengths",
+          "[simulation][trajectories]") {
+  const auto names = caseNames();
+  for (const char* required : {"free_springs_2link.json", "forced_2link.json", "prescribed_3link.json"})
+    CHECK(std::find(names.begin(), names.end(), required) != names.end());
+}
+
+TEST_CASE("trajectories: CVODE matches DOP853 references to 1e-7 at every sample",
+          "[simulation][trajectories]") {
+  for (const auto& name : caseNames()) {
+    DYNAMIC_SECTION(name) {
+      const YAML::Node c = YAML::LoadFile(kDir + name);
+      exodyn::Model model;
+      std::vector<exodyn::LinkInputs> inputs;
+      for (const auto& L : c["links"]) {
+        model.addLink(exotest::makeLink(L["name"].as<std::string>(), L["parent"].as<int>(),
+                                        L["mass"].as<double>(), L["inertia"].as<double>(),
+                                        L["com_ratio"].as<double>(), L["rest_length"].as<double>(),
+                                        L["stiffness"].as<double>(), L["damping"].as<double>()));
+        const auto in = L["inputs"];
+        exodyn::LinkInputs li;
+        li.torque_phi = torque(in["torque_phi"]);
+        li.torque_psi = torque(in["torque_psi"]);
+        li.length_mode = in["length_mode"].as<std::string>() == "prescribed"
+                             ? exodyn::LengthMode::Prescribed
+                             : exodyn::LengthMode::Elastic;
+        li.axial_force = signal(in["axial_force"]);
+        li.delta_length = signal(in["delta_length"]);
+        inputs.push_back(li);
+      }
+      model.setGravity(vec(c["g"]));
+      REQUIRE(exodyn::validate(model).empty());
+
+      exodyn::SimulationOptions o;
+      o.t_end = c["t_end"].as<double>();
+      o.dt_out = c["dt_out"].as<double>();
+      o.rtol = 1e-12;
+      o.atol = 1e-13;
+      exodyn::Simulator sim(model, inputs, o);
+      const auto S = c["samples"];
+      const auto n_samples = S["t"].size();
+      std::size_t k = 0;
+      double worst_q = 0, worst_qd = 0, worst_F = 0, worst_E = 0;
+      const auto r = sim.run(vec(c["q0"]), vec(c["qd0"]), [&](const exodyn::SimulationSample& s) {
+        REQUIRE(k < n_samples);
+        CHECK(s.t == Approx(S["t"][k].as<double>()).margin(1e-12));
+        const Eigen::VectorXd q = vec(S["q"][k]), qd = vec(S["qd"][k]);
+        worst_q = std::max(worst_q, (s.system.q() - q).lpNorm<Eigen::Infinity>());
+        worst_qd = std::max(worst_qd, (s.system.qd() - qd).lpNorm<Eigen::Infinity>() /
+                                          std::max(1.0, qd.lpNorm<Eigen::Infinity>()));
+        const Eigen::VectorXd F = vec(S["F_prescribed"][k]);
+        const auto& acts = s.system.actuators();
+        Eigen::Index j = 0;
+        for (std::size_t a = 0; a < acts.size(); ++a)
+          if (acts[a].kind == exodyn::Actuator::Kind::PrescribedLength) {
+            REQUIRE(j < F.size());
+            worst_F = std::max(worst_F, std::abs(s.system.actuatorForces()[static_cast<Eigen::Index>(a)] - F[j]) /
+                                            std::max(1.0, std::abs(F[j])));
+            ++j;
+          }
+        CHECK(j == F.size());
+        const double E_ref = S["T"][k].as<double>() + S["V"][k].as<double>();
+        worst_E = std::max(worst_E, std::abs(s.E - E_ref) / std::max(1.0, std::abs(E_ref)));
+        ++k;
+        return true;
+      });
+      REQUIRE(r.ok());
+      CHECK(k == n_samples);
+      INFO(name << ": max |dq| " << worst_q << ", max |dqd| (rel) " << worst_qd << ", max |dF| (rel) "
+                << worst_F << ", max |dE| (rel) " << worst_E << ", steps " << r.stats.steps);
+      CHECK(worst_q <= 1e-7);
+      CHECK(worst_qd <= 1e-7);
+      CHECK(worst_F <= 1e-7);
+      CHECK(worst_E <= 1e-7);
+      WARN(name << ": max |dq| " << worst_q << ", |dqd| " << worst_qd << ", |dF| " << worst_F);
+    }
+  }
+}

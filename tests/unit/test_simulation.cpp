@@ -1,0 +1,355 @@
+// The CVODE simulator (issue 3): invariants, energy balance, parametric resonance,
+// singularities and failures. The reference-trajectory comparison is in
+// test_sim_trajectories.cpp.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <limits>
+
+#include "exodyn/sim/simulator.hpp"
+#include "test_support.hpp"
+
+using exodyn::LengthMode;
+using exodyn::Signal;
+using exodyn::SimulationOptions;
+using exodyn::SimulationStatus;
+using exodyn::Torque;
+
+namespace {
+
+exodyn::Model undamped(std::vector<int> parents, unsigned seed, double k = 2e3) {
+  auto m = exotest::makeModel(parents, seed);
+  for (int i = 0; i < m.nlinks(); ++i) {
+    auto L = m.link(i);
+    L.damping = 0.0;
+    L.stiffness = k;
+    m.setLink(i, L);
+  }
+  return m;
+}
+
+/// A moderate initial state (|ψ| ≤ 0.6) away from the chart's poles.
+exotest::State gentle(const exodyn::Model& m, unsigned seed) {
+  auto s = exotest::randomState(m, seed);
+  for (int i = 0; i < m.nlinks(); ++i) {
+    s.q[m.idxPsi(i)] *= 0.5;
+    s.q[m.idxLength(i)] = m.link(i).rest_length * (1.0 + 0.002 * (i % 2 ? 1 : -1));
+  }
+  s.qd *= 0.5;
+  return s;
+}
+
+/// Vertical angular momentum L_z = Σ m_i (c_i × ċ_i)_z + I_i cos²ψ_i φ̇_i, from positions.
+double angularMomentumZ(const exodyn::Model& m, exodyn::Data& d, const Eigen::VectorXd& q,
+                        const Eigen::VectorXd& qd) {
+  exodyn::forwardKinematics(m, d, q, qd);
+  double L = 0.0;
+  for (int i = 0; i < m.nlinks(); ++i) {
+    const Eigen::Vector3d c = d.com.col(i), v = d.com_velocity.col(i);
+    const double cp = std::cos(q[m.idxPsi(i)]);
+    L += m.link(i).mass * (c.x() * v.y() - c.y() * v.x()) + m.link(i).inertia * cp * cp * qd[m.idxPhi(i)];
+  }
+  return L;
+}
+
+}  // namespace
+
+TEST_CASE("free undamped motion conserves energy to 1e-9 over 10 s", "[simulation][physics]") {
+  // The drift is the integrator's (it scales with rtol: docs/simulation.md §6). Adams, the
+  // method for undamped oscillation, keeps E to 1e-9 at rtol 1e-13; BDF, whose error
+  // constants damp oscillations, to 2e-8 at the same tolerance.
+  for (auto method : {SimulationOptions::Method::Adams, SimulationOptions::Method::BDF}) {
+    const double bound = method == SimulationOptions::Method::Adams ? 1e-9 : 2e-8;
+    const auto m = undamped({-1, 0, 1}, 11);
+    const auto s = gentle(m, 11);
+    SimulationOptions o;
+    o.t_end = 10.0;
+    o.dt_out = 0.05;
+    o.method = method;
+    o.rtol = 1e-13;
+    o.atol = 1e-13;
+    exodyn::Simulator sim(m, std::vector<exodyn::LinkInputs>(3), o);
+    double E0 = std::numeric_limits<double>::quiet_NaN(), worst = 0.0;
+    const auto r = sim.run(s.q, s.qd, [&](const exodyn::SimulationSample& x) {
+      if (std::isnan(E0)) E0 = x.E;
+      worst = std::max(worst, std::abs(x.E - E0));
+      return true;
+    });
+    REQUIRE(r.ok());
+    INFO("method " << int(method) << " max |E - E0| / |E0| = " << worst / std::abs(E0));
+    CHECK(worst <= bound * std::abs(E0));
+    CHECK(r.t_final == Approx(10.0));
+    CHECK(r.work.empty());
+  }
+}
+
+TEST_CASE("vertical angular momentum is conserved with vertical gravity and no inputs",
+          "[simulation][physics]") {
+  for (const auto& parents : {std::vector<int>{-1, 0, 1}, std::vector<int>{-1, 0, 0, 2}}) {
+    const auto m = undamped(parents, 12);
+    exodyn::Data d(m);
+    const auto s = gentle(m, 12);
+    SimulationOptions o;
+    o.t_end = 5.0;
+    o.dt_out = 0.1;
+    o.method = SimulationOptions::Method::Adams;
+    o.rtol = 1e-12;
+    o.atol = 1e-12;
+    exodyn::Simulator sim(m, std::vector<exodyn::LinkInputs>(parents.size()), o);
+    const double L0 = angularMomentumZ(m, d, s.q, s.qd);
+    REQUIRE(std::abs(L0) > 1e-3);  // a case that can fail
+    double worst = 0.0;
+    const auto r = sim.run(s.q, s.qd, [&](const exodyn::SimulationSample& x) {
+      worst = std::max(worst, std::abs(angularMomentumZ(m, d, x.system.q(), x.system.qd()) - L0));
+      return true;
+    });
+    REQUIRE(r.ok());
+    INFO("L0 = " << L0 << ", max drift " << worst);
+    CHECK(worst <= 1e-8 * std::abs(L0));
+  }
+}
+
+TEST_CASE("forced and damped runs close the energy balance", "[simulation][physics]") {
+  auto m = exotest::makeModel({-1, 0, 1}, 13);  // damped springs
+  std::vector<exodyn::LinkInputs> in(3);
+  in[0].torque_phi = Torque::open(Signal::sine(0.2, 1.5, 3.0, 0.1));
+  in[0].torque_psi = Torque::pd(Signal::sine(0.3, 0.2, 2.0, 0.0), 50.0, 5.0);
+  in[1].axial_force = Signal::sine(0.0, 40.0, 25.0, 0.0);
+  in[2].length_mode = LengthMode::Prescribed;
+  in[2].delta_length = Signal::sine(0.0, 0.01, 12.0, 0.3);
+  const auto s = gentle(m, 13);
+  for (double rtol : {1e-6, 1e-9}) {
+    SimulationOptions o;
+    o.t_end = 3.0;
+    o.rtol = rtol;
+    o.atol = rtol * 1e-2;
+    exodyn::Simulator sim(m, in, o);
+    double E_scale = 0.0;
+    const auto r = sim.run(s.q, s.qd, [&](const exodyn::SimulationSample& x) {
+      E_scale = std::max({E_scale, std::abs(x.T), std::abs(x.V), std::abs(x.work_in)});
+      return true;
+    });
+    REQUIRE(r.ok());
+    INFO("rtol " << rtol << ": residual " << r.max_energy_residual << " of scale " << E_scale
+                 << ", dissipated " << r.dissipated << ", W_in " << r.work_in);
+    CHECK(r.dissipated > 0.0);
+    CHECK(r.max_energy_residual <= 100 * rtol * E_scale);
+    REQUIRE(r.work.size() == 4);  // M_phi_1, M_psi_1, Fa_2, F_3
+    CHECK(r.work[0].name == "M_phi_1");
+    CHECK(r.work[3].name == "F_3");
+    for (const auto& w : r.work) {
+      CHECK(w.positive >= 0.0);
+      CHECK(w.negative <= 0.0);
+    }
+  }
+}
+
+TEST_CASE("prescribed lengths follow l0 + dl(t) exactly", "[simulation]") {
+  auto m = exotest::makeModel({-1, 0}, 14);
+  std::vector<exodyn::LinkInputs> in(2);
+  in[1].length_mode = LengthMode::Prescribed;
+  in[1].delta_length = Signal::sine(0.0, 0.02, 7.0, 0.5);
+  SimulationOptions o;
+  o.t_end = 1.0;
+  exodyn::Simulator sim(m, in, o);
+  CHECK(sim.system().nfree() == 5);
+  const auto s = gentle(m, 14);
+  int samples = 0;
+  const auto r = sim.run(s.q, s.qd, [&](const exodyn::SimulationSample& x) {
+    const double l = m.link(1).rest_length + 0.02 * std::sin(7.0 * x.t + 0.5);
+    CHECK(x.system.q()[m.idxLength(1)] == Approx(l).epsilon(1e-15));
+    CHECK(x.system.qd()[m.idxLength(1)] == Approx(0.14 * std::cos(7.0 * x.t + 0.5)).margin(1e-15));
+    ++samples;
+    return true;
+  });
+  CHECK(r.ok());
+  CHECK(samples == 101);
+}
+
+TEST_CASE("parametric resonance of a pendulum with a periodically changing length",
+          "[simulation][physics]") {
+  // A planar pendulum (φ̇ = 0) hanging along −x (gravity −x: the equator of the chart),
+  // length l0 (1 + ε sin ωt). The linearized ψ equation is a Mathieu equation: the rest
+  // state is unstable in a tongue around ω = 2 ω0 and stable far from it.
+  const double m_ = 1.0, n = 1.0, l0 = 1.0, g = 9.81, eps = 0.1;
+  exodyn::Model m;
+  m.addLink(exotest::makeLink("pendulum", exodyn::kBase, m_, 0.0, n, l0));
+  m.setGravity(Eigen::Vector3d(-g, 0, 0));
+  const double w0 = std::sqrt(g / l0);
+  auto amplitude = [&](double omega) {
+    std::vector<exodyn::LinkInputs> in(1);
+    in[0].length_mode = LengthMode::Prescribed;
+    in[0].delta_length = Signal::sine(0.0, eps * l0, omega, 0.0);
+    SimulationOptions o;
+    o.t_end = 40.0 * 2 * M_PI / w0;
+    o.dt_out = 0.01;
+    o.rtol = 1e-9;
+    o.atol = 1e-12;
+    exodyn::Simulator sim(m, in, o);
+    Eigen::VectorXd q(3), qd(3);
+    q << M_PI, 0.01, l0;
+    qd.setZero();
+    double first = 0.0, biggest = 0.0, planar = 0.0;
+    const auto r = sim.run(q, qd, [&](const exodyn::SimulationSample& x) {
+      const double a = std::abs(x.system.q()[1]);
+      if (x.t < 2 * M_PI / w0) first = std::max(first, a);
+      biggest = std::max(biggest, a);
+      planar = std::max(planar, std::abs(x.system.qd()[0]));
+      return biggest < 0.3;  // stop once clearly growing, well before the pole
+    });
+    CHECK(planar < 1e-9);  // φ̇ stays 0 up to round-off (sin π ≠ 0 in floating point)
+    REQUIRE((r.ok() || r.status == SimulationStatus::Stopped));
+    return biggest / first;
+  };
+  const double at_resonance = amplitude(2 * w0), far = amplitude(3.3 * w0), slow = amplitude(1.4 * w0);
+  INFO("growth at 2 w0: " << at_resonance << ", at 3.3 w0: " << far << ", at 1.4 w0: " << slow);
+  CHECK(at_resonance > 10.0);
+  CHECK(far < 2.0);
+  CHECK(slow < 2.0);
+}
+
+TEST_CASE("a link reaching the pole of the angle chart stops the run with a clear error",
+          "[simulation][errors]") {
+  exodyn::Model m;
+  m.addLink(exotest::makeLink("leg", exodyn::kBase, 5.0, 0.1, 0.5, 0.8, 1e4));
+  exodyn::Data d(m);
+  SimulationOptions o;
+  o.t_end = 5.0;
+  exodyn::Simulator sim(m, std::vector<exodyn::LinkInputs>(1), o);
+  Eigen::VectorXd q(3), qd(3);
+  q << 0.3, -1.2, 0.8;  // falls towards ψ = −π/2, hanging straight down along g
+  qd.setZero();
+  double last_t = -1;
+  const auto r = sim.run(q, qd, [&](const exodyn::SimulationSample& x) {
+    last_t = x.t;
+    return true;
+  });
+  CHECK(r.status == SimulationStatus::Singular);
+  CHECK(r.flag_name == "SINGULAR");
+  CHECK_THAT(r.message, Catch::Contains("link 1 'leg'") && Catch::Contains("cos psi") &&
+                            Catch::Contains("at t = "));
+  CHECK(r.t_final > 0.0);
+  CHECK(r.t_final < 5.0);
+  CHECK(last_t == Approx(r.t_final));  // the last good state is reported as a sample
+}
+
+TEST_CASE("a start on the pole is refused", "[simulation][errors]") {
+  exodyn::Model m;
+  m.addLink(exotest::makeLink("leg", exodyn::kBase, 5.0, 0.1, 0.5, 0.8));
+  exodyn::Simulator sim(m, std::vector<exodyn::LinkInputs>(1), SimulationOptions());
+  Eigen::VectorXd q(3), qd = Eigen::VectorXd::Zero(3);
+  q << 0.0, -M_PI / 2, 0.8;
+  const auto r = sim.run(q, qd, nullptr);
+  CHECK(r.status != SimulationStatus::Completed);
+  CHECK_THAT(r.message, Catch::Contains("link 1 'leg'"));
+}
+
+TEST_CASE("non-finite values stop the run with CVODE's flag and the component", "[simulation][errors]") {
+  exodyn::Model m;
+  m.addLink(exotest::makeLink("arm", exodyn::kBase, 1.0, 0.01, 0.5, 0.5, 1e3));
+  std::vector<exodyn::LinkInputs> in(1);
+  // Tables and configs refuse non-finite numbers, so overflow instead: a torque of
+  // amplitude DBL_MAX, zero at t = 0, drives the accelerations to infinity at once.
+  in[0].torque_psi = Torque::open(Signal::sine(0.0, std::numeric_limits<double>::max(), 10.0, 0.0));
+  SimulationOptions o;
+  o.t_end = 1.0;
+  exodyn::Simulator sim(m, in, o);
+  Eigen::VectorXd q(3), qd = Eigen::VectorXd::Zero(3);
+  q << 0.0, 0.3, 0.5;
+  int rows = 0;
+  const auto r = sim.run(q, qd, [&](const exodyn::SimulationSample&) {
+    ++rows;
+    return true;
+  });
+  CHECK(r.status == SimulationStatus::Failed);
+  CHECK(r.flag_name.rfind("CV_", 0) == 0);
+  CHECK_THAT(r.message, Catch::Contains("CVODE failed at t = ") && Catch::Contains("non-finite value at t = ") && Catch::Contains("= inf"));
+  CHECK(rows >= 1);
+}
+
+TEST_CASE("the step budget and impossible tolerances fail cleanly", "[simulation][errors]") {
+  const auto m = undamped({-1, 0}, 15, 1e6);
+  const auto s = gentle(m, 15);
+  SECTION("step budget") {
+    SimulationOptions o;
+    o.t_end = 10.0;
+    o.max_steps = 50;
+    exodyn::Simulator sim(m, std::vector<exodyn::LinkInputs>(2), o);
+    const auto r = sim.run(s.q, s.qd, nullptr);
+    CHECK(r.status == SimulationStatus::Failed);
+    CHECK(r.flag_name == "CV_TOO_MUCH_WORK");
+    CHECK_THAT(r.message, Catch::Contains("max_steps = 50"));
+    CHECK(r.stats.steps == 50);
+  }
+  SECTION("Adams with fixed-point iteration on a stiff spring") {
+    SimulationOptions o;
+    o.t_end = 1.0;
+    o.method = SimulationOptions::Method::Adams;
+    o.max_step = 0.01;
+    o.rtol = 1e-4;
+    o.atol = 1e-6;
+    o.max_steps = 20000;
+    auto stiff = undamped({-1, 0}, 15, 1e12);
+    exodyn::Simulator sim(stiff, std::vector<exodyn::LinkInputs>(2), o);
+    const auto r = sim.run(s.q, s.qd, nullptr);
+    CHECK(r.status == SimulationStatus::Failed);
+    CHECK(r.flag_name.rfind("CV_", 0) == 0);
+    CHECK_THAT(r.message, Catch::Contains("CVODE failed at t = ") || Catch::Contains("max_steps"));
+  }
+  SECTION("BDF handles k = 1e6") {
+    SimulationOptions o;
+    o.t_end = 1.0;
+    exodyn::Simulator sim(m, std::vector<exodyn::LinkInputs>(2), o);
+    const auto r = sim.run(s.q, s.qd, nullptr);
+    CHECK(r.ok());
+    CHECK(r.stats.jac_evals > 0);
+  }
+  SECTION("bad options") {
+    SimulationOptions o;
+    o.atol_vector = {1e-8};
+    exodyn::Simulator sim(m, std::vector<exodyn::LinkInputs>(2), o);
+    const auto r = sim.run(s.q, s.qd, nullptr);
+    CHECK(r.flag_name == "BAD_INPUT");
+    CHECK_THAT(r.message, Catch::Contains("atol: expected 12 entries"));
+  }
+}
+
+TEST_CASE("tables interpolate linearly, by natural and by periodic cubic splines", "[inputs]") {
+  using exodyn::Table;
+  const std::vector<double> t = {0.0, 0.5, 1.0, 1.5, 2.0};
+  std::vector<double> v;
+  for (double x : t) v.push_back(std::sin(M_PI * x));  // one period of sin(πt)
+  double val, rate, acc;
+  Table lin(t, v, Table::Interpolation::Linear, false);
+  lin.eval(0.25, val, rate, acc);
+  CHECK(val == Approx(0.5));
+  CHECK(rate == Approx(2.0));
+  lin.eval(5.0, val, rate, acc);  // held at the end value
+  CHECK(val == Approx(v.back()).margin(1e-15));
+  CHECK(rate == 0.0);
+  Table per(t, v, Table::Interpolation::Cubic, true);
+  // Continuity of value, rate and acceleration across the wrap t = 2 ≡ 0.
+  double v1, r1, a1, v2, r2, a2;
+  per.eval(2.0 - 1e-9, v1, r1, a1);
+  per.eval(2.0 + 1e-9, v2, r2, a2);
+  CHECK(v1 == Approx(v2).margin(1e-8));
+  CHECK(r1 == Approx(r2).margin(1e-6));
+  CHECK(a1 == Approx(a2).margin(1e-6));
+  // A spline through knots reproduces them and approximates sin(πt) to a few per cent.
+  per.eval(1.0, val, rate, acc);
+  CHECK(val == Approx(0.0).margin(1e-12));
+  per.eval(0.25, val, rate, acc);
+  CHECK(val == Approx(std::sin(M_PI * 0.25)).epsilon(0.05));
+  per.eval(0.25 + 2.0 * 7, v2, r2, a2);  // periodic
+  CHECK(v2 == Approx(val));
+  // Derivatives are consistent with the value (central differences).
+  double vp, vm, dummy;
+  per.eval(0.3 + 1e-6, vp, dummy, dummy);
+  per.eval(0.3 - 1e-6, vm, dummy, dummy);
+  per.eval(0.3, val, rate, acc);
+  CHECK(rate == Approx((vp - vm) / 2e-6).epsilon(1e-6));
+  CHECK_THROWS_WITH(Table({0.0, 0.0}, {1.0, 2.0}, Table::Interpolation::Linear, false),
+                    Catch::Contains("increase strictly"));
+  CHECK_THROWS_WITH(Table({0.0, 1.0}, {1.0, 2.0}, Table::Interpolation::Cubic, true),
+                    Catch::Contains("periodic"));
+}
