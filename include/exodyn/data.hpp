@@ -49,8 +49,11 @@ struct DataTpl {
   VectorQ qdd;  ///< output of forwardDynamics
   Eigen::LLT<MatrixQ> llt;  ///< Cholesky factor of M (forwardDynamics)
 
-  explicit DataTpl(const Model& model) { resize(model.nlinks()); }
+  // The factor is constructed in place at its size (LLT(Index) preallocates; assigning one
+  // would copy its not-yet-set info()).
+  explicit DataTpl(const Model& model) : llt(model.nq()) { resize(model.nlinks()); }
 
+ private:
   void resize(int n) {
     for (VectorN* v : {&cos_phi, &sin_phi, &cos_psi, &sin_psi, &length}) v->setZero(n);
     for (Matrix3N* m : {&u, &e_phi, &e_psi, &joint, &distal, &com, &joint_velocity,
@@ -61,7 +64,6 @@ struct DataTpl {
     fd_coupling.setZero(3, 3 * n);
     M.setZero(3 * n, 3 * n);
     for (VectorQ* v : {&coriolis, &gravity, &elastic, &damping, &h, &tau, &qdd}) v->setZero(3 * n);
-    llt = Eigen::LLT<MatrixQ>(3 * n);  // preallocates the factor; compute() fills it
   }
 };
 

@@ -4,6 +4,7 @@
 
 #include <Eigen/Eigenvalues>
 
+#include <charconv>
 #include <cmath>
 #include <set>
 #include <sstream>
@@ -21,10 +22,12 @@ namespace exodyn {
 /// as a whole; `field` is the parameter's name as in LinkTpl and in the YAML config
 /// ("mass", "com_ratio", "parent", ..., or "links" / "gravity" at model level).
 struct ModelIssue {
+  enum class Kind { Range, Topology, Singular };
   int link = -1;
   std::string field;
   std::string message;  ///< what is wrong, without the link's label
   std::string label;    ///< "link 2 'shank'" (1-based, with its name), empty at model level
+  Kind kind = Kind::Range;  ///< a parameter's value, the topology/names, or a singular mass matrix
 
   /// "link 2 'shank': mass must be > 0 [kg], found -1"
   std::string full() const { return label.empty() ? message : label + ": " + message; }
@@ -39,11 +42,11 @@ inline std::string linkLabel(int i, const std::string& name) {
   return s.str();
 }
 
+/// The shortest text that reads back as the same double.
 inline std::string fmt(double v) {
-  std::ostringstream s;
-  s.precision(17);
-  s << v;
-  return s.str();
+  char buf[32];
+  const auto r = std::to_chars(buf, buf + sizeof buf, v);
+  return std::string(buf, r.ptr);
 }
 
 /// Smallest eigenvalue of D^{-1/2} M D^{-1/2} (D = diag M) at a fixed generic pose, and the
@@ -85,11 +88,11 @@ std::vector<ModelIssue> validate(const ModelTpl<Scalar, N>& model) {
   const int n = model.nlinks();
   if (N != Eigen::Dynamic && n != N) {
     out.push_back({-1, "links", "the model has " + std::to_string(n) + " links, its type fixes " +
-                                    std::to_string(N), ""});
+                                    std::to_string(N), "", ModelIssue::Kind::Topology});
     return out;
   }
   if (n == 0) {
-    out.push_back({-1, "links", "the model has no links", ""});
+    out.push_back({-1, "links", "the model has no links", "", ModelIssue::Kind::Topology});
     return out;
   }
   for (int k = 0; k < 3; ++k)
@@ -101,24 +104,25 @@ std::vector<ModelIssue> validate(const ModelTpl<Scalar, N>& model) {
     const auto& L = model.link(i);
     const std::string who = detail::linkLabel(i, L.name);
     if (!L.name.empty() && !names.insert(L.name).second)
-      out.push_back({i, "name", "duplicate link name '" + L.name + "'", who});
+      out.push_back({i, "name", "duplicate link name '" + L.name + "'", who,
+                     ModelIssue::Kind::Topology});
     if (L.parent != kBase && (L.parent < 0 || L.parent >= i))
       out.push_back({i, "parent", "parent must be the base or an earlier link, found " +
                                       (L.parent >= 0 && L.parent < n
                                            ? detail::linkLabel(L.parent, model.link(L.parent).name)
                                            : "index " + std::to_string(L.parent)),
-                      who});
-    auto check = [&](const char* field, Scalar v, bool ok, const char* range, const char* unit) {
+                      who, ModelIssue::Kind::Topology});
+    auto check = [&](const char* field, Scalar v, bool ok, const char* range, const std::string& unit) {
       if (!std::isfinite(double(v)))
         out.push_back({i, field, std::string(field) + " must be a finite number, found " +
                                      detail::fmt(double(v)), who});
       else if (!ok)
-        out.push_back({i, field, std::string(field) + " must be " + range + " " + unit +
+        out.push_back({i, field, std::string(field) + " must be " + range + (unit.empty() ? "" : " " + unit) +
                                      ", found " + detail::fmt(double(v)), who});
     };
     check("mass", L.mass, L.mass > 0, "> 0", "[kg]");
     check("inertia", L.inertia, L.inertia >= 0, ">= 0", "[kg m^2]");
-    check("com_ratio", L.com_ratio, L.com_ratio >= 0 && L.com_ratio <= 1, "in [0, 1]", "[-]");
+    check("com_ratio", L.com_ratio, L.com_ratio >= 0 && L.com_ratio <= 1, "in [0, 1]", "");
     check("rest_length", L.rest_length, L.rest_length > 0, "> 0", "[m]");
     check("stiffness", L.stiffness, L.stiffness >= 0, ">= 0", "[N/m]");
     check("damping", L.damping, L.damping >= 0, ">= 0", "[N s/m]");
@@ -132,7 +136,7 @@ std::vector<ModelIssue> validate(const ModelTpl<Scalar, N>& model) {
       out.push_back({i, "com_ratio",
                      "com_ratio 0 with no links distal to it leaves its length without inertia: "
                      "the mass matrix is singular in every pose",
-                     detail::linkLabel(i, model.link(i).name)});
+                     detail::linkLabel(i, model.link(i).name), ModelIssue::Kind::Singular});
       named = true;
     }
   if (named) return out;
@@ -151,7 +155,7 @@ std::vector<ModelIssue> validate(const ModelTpl<Scalar, N>& model) {
     out.push_back({-1, "links",
                    "the mass matrix is singular in every pose (a motion of " + involved +
                        " moves no mass: check com_ratio 0 together with inertia 0)",
-                   ""});
+                   "", ModelIssue::Kind::Singular});
   }
   return out;
 }

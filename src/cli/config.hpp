@@ -33,7 +33,7 @@ struct Config {
   /// Signal::constant for phi and psi, Signal::constant for axial); issue 3 adds the other
   /// kinds (sine, table, PD) and the length mode. Q holds their values at t = 0.
   std::vector<exodyn::LinkInputs> inputs;
-  SourceMarks marks;               ///< where each key path came from
+  SourceMarks marks;  ///< where each key path came from
 
   int nlinks() const { return model.nlinks(); }
   /// "phi_1", ..., "psi_1", ..., "l_1", ... (links numbered from 1, block order).

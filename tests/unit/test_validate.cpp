@@ -35,7 +35,7 @@ TEST_CASE("validate names the link, the field and the range", "[validate]") {
   const auto issues = exodyn::validate(m);
   CHECK(has(issues, 0, "mass", "link 1 'thigh': mass must be > 0 [kg], found -1"));
   CHECK(has(issues, 1, "inertia", "link 2 'shank': inertia must be >= 0"));
-  CHECK(has(issues, 1, "com_ratio", "com_ratio must be in [0, 1] [-], found 1.5"));
+  CHECK(has(issues, 1, "com_ratio", "com_ratio must be in [0, 1], found 1.5"));
   CHECK(has(issues, 1, "rest_length", "rest_length must be > 0 [m], found 0"));
   CHECK(has(issues, 1, "stiffness", "stiffness must be >= 0 [N/m]"));
   CHECK(has(issues, 1, "damping", "damping must be >= 0 [N s/m]"));
