@@ -42,6 +42,7 @@ struct DataTpl {
   // (diagonal D_i, coupling C_i to the parent), stored side by side.
   Matrix3N fd_rhs, fd_sol;
   Eigen::Matrix<Scalar, 3, Dofs> fd_diag, fd_coupling;
+  Eigen::ComputationInfo mass_factor_info = Eigen::Success;  ///< of the last factorMass
 
   MatrixQ M;  ///< mass matrix (mass_matrix.hpp)
   VectorQ coriolis, gravity, elastic, damping, h;  ///< terms of h(q, q̇)

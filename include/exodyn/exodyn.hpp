@@ -10,6 +10,7 @@
 #include "exodyn/inputs.hpp"
 #include "exodyn/kinematics.hpp"
 #include "exodyn/mass_matrix.hpp"
+#include "exodyn/mass_solve.hpp"
 #include "exodyn/matrix_form.hpp"
 #include "exodyn/model.hpp"
 #include "exodyn/validate.hpp"

@@ -10,6 +10,7 @@
 #include "test_support.hpp"
 
 using exodyn::LengthMode;
+using exotest::closeRel;
 using exodyn::Signal;
 using exodyn::SimulationOptions;
 using exodyn::SimulationStatus;
@@ -352,4 +353,36 @@ TEST_CASE("tables interpolate linearly, by natural and by periodic cubic splines
                     Catch::Contains("increase strictly"));
   CHECK_THROWS_WITH(Table({0.0, 1.0}, {1.0, 2.0}, Table::Interpolation::Cubic, true),
                     Catch::Contains("periodic"));
+}
+
+TEST_CASE("the O(n) and the dense right-hand sides agree, with and without prescribed lengths",
+          "[simulation][recursive]") {
+  for (const auto& parents : {std::vector<int>{-1, 0, 1}, std::vector<int>{-1, 0, 1, 0, 3},
+                              std::vector<int>{-1, 0, 1, -1, 3, 4}, exotest::chainParents(12)}) {
+    const auto m = exotest::makeModel(parents, 21);
+    for (int prescribed_every : {0, 2, 1}) {
+      std::vector<exodyn::LinkInputs> in(parents.size());
+      for (std::size_t i = 0; i < in.size(); ++i) {
+        in[i].torque_psi = Torque::pd(Signal::sine(0.1, 0.2, 2.0, 0.0), 30.0, 2.0);
+        in[i].axial_force = Signal::sine(0.0, 10.0, 9.0, 0.2);
+        if (prescribed_every && i % static_cast<std::size_t>(prescribed_every) == 0) {
+          in[i].length_mode = LengthMode::Prescribed;
+          in[i].delta_length = Signal::sine(0.0, 0.01, 5.0, 0.1 * double(i));
+        }
+      }
+      exodyn::SimulationSystem fast(m, in), dense(m, in);
+      dense.useDense(true);
+      const auto s = exotest::randomState(m, 22);
+      std::vector<double> y(static_cast<std::size_t>(fast.nstate())), a(y.size()), b(y.size());
+      fast.packState(s.q, s.qd, y.data());
+      REQUIRE(fast.rhs(0.37, y.data(), a.data()));
+      REQUIRE(dense.rhs(0.37, y.data(), b.data()));
+      const Eigen::Map<Eigen::VectorXd> va(a.data(), fast.nstate()), vb(b.data(), fast.nstate());
+      INFO(parents.size() << " links, prescribed every " << prescribed_every << ": rel err " << exotest::relErr(va, vb));
+      CHECK(closeRel(va, vb, 1e-10));
+      fast.actuatorOutputs();
+      dense.actuatorOutputs();
+      CHECK(closeRel(fast.actuatorForces(), dense.actuatorForces(), 1e-10));
+    }
+  }
 }

@@ -15,6 +15,7 @@
 
 #include "exodyn/dynamics.hpp"
 #include "exodyn/energy.hpp"
+#include "exodyn/mass_solve.hpp"
 #include "exodyn/inputs.hpp"
 #include "exodyn/model.hpp"
 
@@ -70,6 +71,14 @@ class SimulationSystem {
     Mff_.setZero(nf, nf);
     rhs_f_.setZero(nf);
     llt_ = Eigen::LLT<Matrix>(nf);
+    const int np = static_cast<int>(prescribed_.size());
+    qdd0_.setZero(nq);
+    unit_.setZero(nq);
+    Scols_.setZero(nq, np);
+    S_.setZero(np, np);
+    lambda_.setZero(np);
+    prescribed_force_.setZero(np);
+    Sllt_ = Eigen::LLT<Matrix>(np);
     power_.setZero(static_cast<Eigen::Index>(actuators_.size()));
     force_.setZero(static_cast<Eigen::Index>(actuators_.size()));
   }
@@ -115,11 +124,60 @@ class SimulationSystem {
   }
 
   /// Right-hand side ẏ = [q̇_f; q̈_f] with M_ff q̈_f = Q_f − h_f − M_fp q̈_p (docs/simulation.md
-  /// §3). Leaves q, q̇, q̈, Q, M, h in place for the outputs. Returns false when M_ff is not
-  /// positive definite (a coordinate singularity) — the caller treats that as recoverable.
+  /// §3), by the O(n) path (or the dense one, see useDense). Leaves q, q̇, q̈, Q in place for
+  /// the outputs. Returns false when the mass matrix is not positive definite (a coordinate
+  /// singularity) — the caller treats that as recoverable.
   bool rhs(double t, const double* y, double* ydot) {
     expand(t, y);
     generalizedForces(t);
+    const bool ok = dense_ ? rhsDense() : (rhsRecursive() || rhsDense());
+    if (!ok) return false;
+    const int nf = nfree();
+    for (int k = 0; k < nf; ++k) {
+      const int r = free_[static_cast<std::size_t>(k)];
+      ydot[k] = qd_[r];
+      ydot[nf + k] = qdd_[r];
+    }
+    return true;
+  }
+
+  /// Use the dense Cholesky of M_ff instead of the O(n) path (for tests and comparisons).
+  void useDense(bool dense) { dense_ = dense; }
+
+ private:
+  /// O(n) (docs/simulation.md §3.1): q̈⁰ = forwardDynamicsRecursive with Q_p = 0, then the
+  /// forces λ on the prescribed rows that give them their known q̈_p: with s_p = M⁻¹ e_p,
+  /// S λ = q̈_p − q̈⁰_p (S_p'p = s_p[l_p']), q̈ = q̈⁰ + Σ λ_p s_p, and F_p = λ_p. Cost
+  /// O(n (1 + n_p)).
+  bool rhsRecursive() {
+    forwardDynamicsRecursive(model_, data_, q_, qd_, Q_);
+    if (data_.mass_factor_info != Eigen::Success) return false;
+    const int np = static_cast<int>(prescribed_.size());
+    if (np == 0) {
+      for (int r : free_) qdd_[r] = data_.qdd[r];
+      return true;
+    }
+    qdd0_ = data_.qdd;
+    for (int a = 0; a < np; ++a) {
+      unit_.setZero();
+      unit_[model_.idxLength(prescribed_[static_cast<std::size_t>(a)])] = 1.0;
+      solveMass(model_, data_, unit_, Scols_.col(a));
+    }
+    for (int a = 0; a < np; ++a) {
+      const int ra = model_.idxLength(prescribed_[static_cast<std::size_t>(a)]);
+      lambda_[a] = qdd_[ra] - qdd0_[ra];
+      for (int b = 0; b < np; ++b) S_(a, b) = Scols_(ra, b);
+    }
+    Sllt_.compute(S_);
+    if (Sllt_.info() != Eigen::Success) return false;
+    Sllt_.solveInPlace(lambda_);
+    for (int r : free_) qdd_[r] = qdd0_[r] + Scols_.row(r).dot(lambda_);
+    for (int a = 0; a < np; ++a) prescribed_force_[a] = lambda_[a];
+    return true;
+  }
+
+  /// Dense: M_ff q̈_f = Q_f − h_f − M_fp q̈_p by Cholesky; F_p = (M q̈ + h)_{l_p}.
+  bool rhsDense() {
     massMatrix(model_, data_, q_);
     bias(model_, data_, q_, qd_);
     const int nf = nfree();
@@ -133,14 +191,15 @@ class SimulationSystem {
     llt_.compute(Mff_);
     if (llt_.info() != Eigen::Success) return false;
     llt_.solveInPlace(rhs_f_);
-    for (int k = 0; k < nf; ++k) {
-      const int r = free_[static_cast<std::size_t>(k)];
-      qdd_[r] = rhs_f_[k];
-      ydot[k] = qd_[r];
-      ydot[nf + k] = rhs_f_[k];
+    for (int k = 0; k < nf; ++k) qdd_[free_[static_cast<std::size_t>(k)]] = rhs_f_[k];
+    for (std::size_t a = 0; a < prescribed_.size(); ++a) {
+      const int r = model_.idxLength(prescribed_[a]);
+      prescribed_force_[static_cast<Eigen::Index>(a)] = data_.M.row(r).dot(qdd_) + data_.h[r];
     }
     return true;
   }
+
+ public:
 
   /// After rhs(): the actuators' forces (data for the CSV) and powers Q_a q̇_a. The force
   /// of a prescribed length is F_i = (M q̈ + h)_{l_i}, the link's spring and damper being
@@ -148,11 +207,10 @@ class SimulationSystem {
   void actuatorOutputs() {
     for (std::size_t a = 0; a < actuators_.size(); ++a) {
       const Actuator& act = actuators_[a];
-      double f;
+      double f = Q_[act.coordinate];
       if (act.kind == Actuator::Kind::PrescribedLength)
-        f = data_.M.row(act.coordinate).dot(qdd_) + data_.h[act.coordinate];
-      else
-        f = Q_[act.coordinate];
+        for (std::size_t p = 0; p < prescribed_.size(); ++p)
+          if (prescribed_[p] == act.link) f = prescribed_force_[static_cast<Eigen::Index>(p)];
       force_[static_cast<Eigen::Index>(a)] = f;
       power_[static_cast<Eigen::Index>(a)] = f * qd_[act.coordinate];
     }
@@ -211,6 +269,11 @@ class SimulationSystem {
   Vector q_, qd_, qdd_, Q_, rhs_f_, power_, force_;
   Matrix Mff_;
   Eigen::LLT<Matrix> llt_;
+  // O(n) path with prescribed lengths.
+  Vector qdd0_, unit_, lambda_, prescribed_force_;
+  Matrix Scols_, S_;
+  Eigen::LLT<Matrix> Sllt_;
+  bool dense_ = false;
 };
 
 }  // namespace exodyn

@@ -1,0 +1,119 @@
+// No heap allocation in the hot path (issue 5): every algorithm, and the simulator's
+// right-hand side, after setup. Counted by replacing the global operator new in this test
+// binary (the counter is only armed between start() and stop()).
+#include <catch2/catch.hpp>
+
+#include <atomic>
+#include <cstdlib>
+#include <new>
+
+#include "exodyn/sim/system.hpp"
+#include "test_support.hpp"
+
+namespace {
+std::atomic<bool> g_armed{false};
+std::atomic<long> g_allocations{0};
+
+struct Counting {
+  Counting() {
+    g_allocations = 0;
+    g_armed = true;
+  }
+  long stop() {
+    g_armed = false;
+    return g_allocations.load();
+  }
+};
+}  // namespace
+
+void* operator new(std::size_t size) {
+  if (g_armed) ++g_allocations;
+  if (void* p = std::malloc(size ? size : 1)) return p;
+  throw std::bad_alloc();
+}
+void* operator new[](std::size_t size) { return operator new(size); }
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete[](void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
+
+TEST_CASE("the allocation counter counts", "[allocations]") {
+  Counting c;
+  auto* v = new std::vector<int>(10);
+  const long n = c.stop();
+  delete v;
+  CHECK(n >= 2);
+}
+
+TEST_CASE("no allocation in the algorithms after setup", "[allocations]") {
+  for (const auto& parents : {exotest::chainParents(3), exotest::chainParents(12),
+                              std::vector<int>{-1, 0, 1, 2, 0, 4, 5, 0, 7, 8, 7, 10},
+                              exotest::chainParents(100)}) {
+    const auto model = exotest::makeModel(parents, 2);
+    exodyn::Data data(model);
+    const auto s = exotest::randomState(model, 2);
+    Eigen::MatrixXd J(3, model.nq());
+    Eigen::VectorXd x(model.nq());
+    exodyn::VelocityMatricesTpl<double> V(model);
+    Counting c;
+    exodyn::massMatrix(model, data, s.q);
+    exodyn::coriolis(model, data, s.q, s.qd);
+    exodyn::gravity(model, data, s.q);
+    exodyn::elastic(model, data, s.q);
+    exodyn::damping(model, data, s.qd);
+    exodyn::bias(model, data, s.q, s.qd);
+    exodyn::inverseDynamics(model, data, s.q, s.qd, s.qdd);
+    exodyn::forwardDynamics(model, data, s.q, s.qd, s.Q);
+    exodyn::forwardDynamicsRecursive(model, data, s.q, s.qd, s.Q);
+    exodyn::factorMass(model, data);
+    exodyn::solveMass(model, data, s.Q, x);
+    exodyn::forwardKinematics(model, data, s.q, s.qd);
+    exodyn::distalJacobian(model, data, model.nlinks() - 1, J);
+    exodyn::velocityMatrices(model, data, s.q, V);
+    const double E = exodyn::kineticEnergy(model, data, s.q, s.qd) + exodyn::potentialEnergy(model, data, s.q);
+    const long n = c.stop();
+    INFO(parents.size() << " links");
+    CHECK(n == 0);
+    CHECK(std::isfinite(E));
+  }
+}
+
+TEST_CASE("no allocation in the O(n) paths at 1000 links", "[allocations]") {
+  const auto model = exotest::makeModel(exotest::chainParents(1000), 3);
+  exodyn::Data data(model);
+  const auto s = exotest::randomState(model, 3);
+  Counting c;
+  exodyn::forwardDynamicsRecursive(model, data, s.q, s.qd, s.Q);
+  exodyn::inverseDynamics(model, data, s.q, s.qd, s.qdd);
+  exodyn::bias(model, data, s.q, s.qd);
+  CHECK(c.stop() == 0);
+}
+
+TEST_CASE("no allocation in the simulator's right-hand side after setup", "[allocations][simulation]") {
+  const auto model = exotest::makeModel({-1, 0, 1, 0, 3}, 4);
+  std::vector<exodyn::LinkInputs> in(5);
+  in[0].torque_psi = exodyn::Torque::pd(exodyn::Signal::sine(0.1, 0.2, 2.0, 0.0), 30.0, 2.0);
+  in[1].length_mode = exodyn::LengthMode::Prescribed;
+  in[1].delta_length = exodyn::Signal::sine(0.0, 0.01, 5.0, 0.0);
+  in[2].axial_force = exodyn::Signal::sine(0.0, 3.0, 5.0, 0.0);
+  in[4].length_mode = exodyn::LengthMode::Prescribed;
+  in[4].delta_length = exodyn::Signal::sine(0.0, 0.02, 3.0, 0.0);
+  for (bool dense : {false, true}) {
+    exodyn::SimulationSystem sys(model, in);
+    sys.useDense(dense);
+    const auto s = exotest::randomState(model, 4);
+    std::vector<double> y(static_cast<std::size_t>(sys.nstate())), yd(y.size());
+    sys.packState(s.q, s.qd, y.data());
+    Counting c;
+    bool ok = true;
+    for (int k = 0; k < 10; ++k) {
+      ok = ok && sys.rhs(0.01 * k, y.data(), yd.data());
+      sys.actuatorOutputs();
+    }
+    const double e = sys.kinetic() + sys.potential() + sys.dissipation();
+    const long n = c.stop();
+    CHECK(ok);
+    CHECK(n == 0);
+    CHECK(std::isfinite(e));
+  }
+}
