@@ -29,6 +29,14 @@ target_compile_definitions(exodyn_unit_tests PRIVATE
   EXODYN_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 catch_discover_tests(exodyn_unit_tests TEST_PREFIX "unit." PROPERTIES LABELS unit)
 
+# ---- allocation counting (issue 5): its own binary, as it replaces the global operator new
+if(TARGET exodyn_sim)
+  add_executable(exodyn_alloc_tests unit/main.cpp alloc/test_allocations.cpp)
+  target_include_directories(exodyn_alloc_tests PRIVATE unit)
+  target_link_libraries(exodyn_alloc_tests PRIVATE exodyn::sim Catch2::Catch2)
+  catch_discover_tests(exodyn_alloc_tests TEST_PREFIX "alloc." PROPERTIES LABELS unit)
+endif()
+
 # ---- every public header compiles on its own --------------------------------------------
 # One generated translation unit per header, each including it twice (include guard).
 # Headers under exodyn/sim/ need SUNDIALS: checked with exodyn::sim when it is built.
@@ -63,22 +71,33 @@ add_test(NAME headers.self_contained
 set_tests_properties(headers.self_contained PROPERTIES LABELS headers)
 
 # ---- install the build, then build and run a downstream project against it --------------
-add_test(NAME install.consumer
-         COMMAND "${CMAKE_COMMAND}"
-                 -DEXODYN_BINARY_DIR=${PROJECT_BINARY_DIR}
-                 -DEXODYN_VERSION=${PROJECT_VERSION}
-                 -DCONSUMER_SOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/install/consumer
-                 -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install_test
-                 -DCONFIG=$<CONFIG>
-                 "-DGENERATOR=${CMAKE_GENERATOR}"
-                 -DCXX_COMPILER=${CMAKE_CXX_COMPILER}
-                 -DEigen3_DIR=${Eigen3_DIR}
-                 -DWITH_SIM=$<TARGET_EXISTS:exodyn_sim>
-                 -DSUNDIALS_DIR=${SUNDIALS_DIR}
-                 -P "${CMAKE_CURRENT_SOURCE_DIR}/install/run_install_test.cmake")
-set_tests_properties(install.consumer PROPERTIES LABELS install TIMEOUT 300)
-# Both read the build tree through cmake: never at the same time.
-set_tests_properties(headers.self_contained install.consumer PROPERTIES RESOURCE_LOCK exodyn_build_tree)
+# install.consumer: tests/install/consumer; install.controller: examples/controller (needs
+# exodyn::sim). Each installs into its own prefix under build/tests/install_test_<name>.
+function(exodyn_install_test name mode source_dir)
+  add_test(NAME install.${name}
+           COMMAND "${CMAKE_COMMAND}"
+                   -DMODE=${mode}
+                   -DEXODYN_BINARY_DIR=${PROJECT_BINARY_DIR}
+                   -DEXODYN_VERSION=${PROJECT_VERSION}
+                   -DCONSUMER_SOURCE_DIR=${source_dir}
+                   -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install_test_${name}
+                   -DCONFIG=$<CONFIG>
+                   "-DGENERATOR=${CMAKE_GENERATOR}"
+                   -DCXX_COMPILER=${CMAKE_CXX_COMPILER}
+                   "-DCXX_FLAGS=${CMAKE_CXX_FLAGS}"
+                   -DEigen3_DIR=${Eigen3_DIR}
+                   -DWITH_SIM=$<TARGET_EXISTS:exodyn_sim>
+                   -DSUNDIALS_DIR=${SUNDIALS_DIR}
+                   -P "${CMAKE_CURRENT_SOURCE_DIR}/install/run_install_test.cmake")
+  # Both read the build tree through cmake, as headers.self_contained does: never at once.
+  set_tests_properties(install.${name} PROPERTIES LABELS install TIMEOUT 300
+                       RESOURCE_LOCK exodyn_build_tree)
+endfunction()
+exodyn_install_test(consumer consumer "${CMAKE_CURRENT_SOURCE_DIR}/install/consumer")
+if(TARGET exodyn_sim)
+  exodyn_install_test(controller controller "${PROJECT_SOURCE_DIR}/examples/controller")
+endif()
+set_tests_properties(headers.self_contained PROPERTIES RESOURCE_LOCK exodyn_build_tree)
 
 # ---- the README cannot drift from .ci/run, the consumer's main.cpp and the headers ------
 add_test(NAME repo.readme_in_sync

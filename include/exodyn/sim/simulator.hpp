@@ -23,6 +23,7 @@
 #include <vector>
 
 #include "exodyn/kinematics.hpp"
+#include "exodyn/sim/kernels.hpp"
 #include "exodyn/sim/system.hpp"
 
 namespace exodyn {
@@ -48,7 +49,9 @@ struct SimulationOptions {
 struct SimulationStats {
   long steps = 0, rhs_evals = 0, jac_evals = 0, lin_rhs_evals = 0, err_test_fails = 0,
        nonlin_iters = 0, nonlin_conv_fails = 0, root_evals = 0;
-  long output_evals = 0;  ///< right-hand sides evaluated by exodyn for outputs and work integrals
+  /// Right-hand sides evaluated by exodyn itself: at output samples, and at the quadrature
+  /// nodes of the work integrals when prescribed lengths need their forces (docs/simulation.md §3.2).
+  long output_evals = 0;
 };
 
 /// Work of one actuator over the run, split by sign: the negative part is what recuperation
@@ -195,6 +198,9 @@ class Simulator {
     detail::SunPtr<N_Vector> y(N_VNew_Serial(ns, ctx.get())), ytmp(N_VNew_Serial(ns, ctx.get())),
         ewt(N_VNew_Serial(ns, ctx.get())), ele(N_VNew_Serial(ns, ctx.get()));
     if (!y || !ytmp || !ewt || !ele) return fail(res, "N_VNew_Serial failed", finish);
+    // exodyn's compiled vector kernels (kernels.hpp, docs/simulation.md §5.1); CVODE's
+    // internal vectors are cloned from y and inherit them.
+    for (N_Vector v : {y.get(), ytmp.get(), ewt.get(), ele.get()}) detail::useCompiledKernels(v);
     double* yv = N_VGetArrayPointer(y.get());
     {
       Eigen::VectorXd q = q0, qd = qd0;
@@ -239,7 +245,7 @@ class Simulator {
     detail::SunPtr<SUNNonlinearSolver> NLS;
     if (flag == CV_SUCCESS && opt_.method == SimulationOptions::Method::BDF) {
       A.reset(SUNDenseMatrix(ns, ns, ctx.get()));
-      LS.reset(SUNLinSol_Dense(y.get(), A.get(), ctx.get()));
+      LS.reset(detail::EigenDenseSolver::create(ns, ctx.get()));
       if (!A || !LS) return fail(res, "dense matrix / linear solver creation failed", finish);
       flag = CVodeSetLinearSolver(cv.mem, LS.get(), A.get());
     } else if (flag == CV_SUCCESS) {
@@ -449,9 +455,8 @@ class Simulator {
     for (int k = 0; k < 3; ++k) {
       const double tk = mid + half * x[k];
       CVodeGetDky(mem, tk, 0, ytmp);
-      sys_.rhs(tk, N_VGetArrayPointer(ytmp), scratch_.data());
-      ++res.stats.output_evals;
-      sys_.actuatorOutputs();
+      sys_.powersAt(tk, N_VGetArrayPointer(ytmp), scratch_.data());
+      if (!sys_.prescribedLinks().empty()) ++res.stats.output_evals;
       const auto& P = sys_.actuatorPowers();
       for (Eigen::Index j = 0; j < P.size(); ++j) {
         const double e = half * w[k] * P[j];

@@ -216,6 +216,20 @@ class SimulationSystem {
     }
   }
 
+  /// The actuator powers (and forces) at (t, y) for the work integrals: the full right-hand
+  /// side is needed only for the forces of prescribed lengths; torques and axial forces
+  /// depend on (t, q, q̇) alone. Returns false if the right-hand side fails.
+  bool powersAt(double t, const double* y, double* scratch) {
+    if (!prescribed_.empty()) {
+      if (!rhs(t, y, scratch)) return false;
+    } else {
+      expand(t, y);
+      generalizedForces(t);
+    }
+    actuatorOutputs();
+    return true;
+  }
+
   /// Power dissipated by the dampers of the elastic links, Σ c_i l̇_i².
   double dissipation() const {
     double d = 0.0;
