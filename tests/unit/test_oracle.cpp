@@ -2,42 +2,23 @@
 // term of h, both energies and q̈, to 1e-10 relative, for every case in tests/data/oracle.
 #include <catch2/catch.hpp>
 
-#include <yaml-cpp/yaml.h>
-
 #include <fstream>
 #include <string>
 #include <vector>
 
+#include "test_data.hpp"
 #include "test_support.hpp"
 
 namespace {
 
 const std::string kDir = std::string(EXODYN_TEST_DATA_DIR) + "/oracle/";
 
-Eigen::VectorXd vec(const YAML::Node& n) {
-  Eigen::VectorXd v(static_cast<Eigen::Index>(n.size()));
-  for (std::size_t k = 0; k < n.size(); ++k) v[static_cast<Eigen::Index>(k)] = n[k].as<double>();
-  return v;
-}
 
-Eigen::MatrixXd mat(const YAML::Node& n) {
-  Eigen::MatrixXd m(static_cast<Eigen::Index>(n.size()), static_cast<Eigen::Index>(n[0].size()));
-  for (std::size_t r = 0; r < n.size(); ++r) m.row(static_cast<Eigen::Index>(r)) = vec(n[r]).transpose();
-  return m;
-}
-
-std::vector<std::string> caseNames() {
-  std::ifstream in(kDir + "cases.txt");
-  std::vector<std::string> names;
-  for (std::string line; std::getline(in, line);)
-    if (!line.empty() && line[0] != '#') names.push_back(line);
-  return names;
-}
 
 }  // namespace
 
 TEST_CASE("oracle: the case index lists chains 1..6, trees and other gravity vectors", "[oracle]") {
-  const auto names = caseNames();
+  const auto names = exotest::caseNames(kDir);
   REQUIRE(names.size() >= 9);
   int trees = 0, chains = 0, other_g = 0;
   std::vector<bool> chain_len(7, false);
@@ -53,7 +34,7 @@ TEST_CASE("oracle: the case index lists chains 1..6, trees and other gravity vec
     } else {
       ++trees;
     }
-    if (!(vec(c["g"]) - Eigen::Vector3d(0, 0, -9.81)).isZero(0)) ++other_g;
+    if (!(exotest::vec(c["g"]) - Eigen::Vector3d(0, 0, -9.81)).isZero(0)) ++other_g;
   }
   for (int n = 1; n <= 6; ++n) CHECK(chain_len[static_cast<std::size_t>(n)]);
   CHECK(trees >= 2);
@@ -62,7 +43,7 @@ TEST_CASE("oracle: the case index lists chains 1..6, trees and other gravity vec
 
 TEST_CASE("oracle: closed form matches SymPy's Lagrange equations to 1e-10", "[oracle]") {
   const double tol = 1e-10;
-  for (const auto& name : caseNames()) {
+  for (const auto& name : exotest::caseNames(kDir)) {
     DYNAMIC_SECTION(name) {
       const YAML::Node c = YAML::LoadFile(kDir + name);
       exodyn::Model model;
@@ -71,13 +52,13 @@ TEST_CASE("oracle: closed form matches SymPy's Lagrange equations to 1e-10", "[o
                                         L["mass"].as<double>(), L["inertia"].as<double>(),
                                         L["com_ratio"].as<double>(), L["rest_length"].as<double>(),
                                         L["stiffness"].as<double>(), L["damping"].as<double>()));
-      model.setGravity(vec(c["g"]));
+      model.setGravity(exotest::vec(c["g"]));
       REQUIRE(exodyn::validate(model).empty());
       exodyn::Data data(model);
-      const Eigen::VectorXd q = vec(c["q"]), qd = vec(c["qd"]), Q = vec(c["Q"]);
+      const Eigen::VectorXd q = exotest::vec(c["q"]), qd = exotest::vec(c["qd"]), Q = exotest::vec(c["Q"]);
       REQUIRE(q.size() == model.nq());
 
-      const Eigen::MatrixXd M_ref = mat(c["M"]);
+      const Eigen::MatrixXd M_ref = exotest::mat(c["M"]);
       INFO("M rel err " << exotest::relErr(exodyn::massMatrix(model, data, q), M_ref));
       CHECK(exotest::closeRel(exodyn::massMatrix(model, data, q), M_ref, tol));
 
@@ -90,13 +71,13 @@ TEST_CASE("oracle: closed form matches SymPy's Lagrange equations to 1e-10", "[o
                    {"damping", exodyn::damping(model, data, qd)},
                    {"qdd", exodyn::forwardDynamics(model, data, q, qd, Q)}};
       for (const auto& t : terms) {
-        const Eigen::VectorXd ref = vec(c[t.key]);
+        const Eigen::VectorXd ref = exotest::vec(c[t.key]);
         INFO(t.key << " rel err " << exotest::relErr(t.value, ref));
         // A zero reference (e.g. coriolis at rest) must be matched to round-off absolutely.
         CHECK(exotest::closeRel(t.value, ref, tol, 1e-12));
       }
       // Inverse dynamics of the oracle's q̈ returns the oracle's Q.
-      CHECK(exotest::closeRel(exodyn::inverseDynamics(model, data, q, qd, vec(c["qdd"])), Q, tol));
+      CHECK(exotest::closeRel(exodyn::inverseDynamics(model, data, q, qd, exotest::vec(c["qdd"])), Q, tol));
       CHECK(exodyn::kineticEnergy(model, data, q, qd) ==
             Approx(c["kinetic_energy"].as<double>()).epsilon(tol));
       CHECK(exodyn::potentialEnergy(model, data, q) ==

@@ -4,25 +4,18 @@
 // forces F_i of prescribed links (relative to their magnitude), energies too.
 #include <catch2/catch.hpp>
 
-#include <yaml-cpp/yaml.h>
-
 #include <fstream>
 #include <memory>
 #include <string>
 #include <vector>
 
 #include "exodyn/sim/simulator.hpp"
+#include "test_data.hpp"
 #include "test_support.hpp"
 
 namespace {
 
 const std::string kDir = std::string(EXODYN_TEST_DATA_DIR) + "/trajectories/";
-
-Eigen::VectorXd vec(const YAML::Node& n) {
-  Eigen::VectorXd v(static_cast<Eigen::Index>(n.size()));
-  for (std::size_t k = 0; k < n.size(); ++k) v[static_cast<Eigen::Index>(k)] = n[k].as<double>();
-  return v;
-}
 
 exodyn::Signal signal(const YAML::Node& s) {
   const auto kind = s["kind"].as<std::string>();
@@ -38,26 +31,19 @@ exodyn::Torque torque(const YAML::Node& s) {
   return exodyn::Torque::open(signal(s));
 }
 
-std::vector<std::string> caseNames() {
-  std::ifstream in(kDir + "cases.txt");
-  std::vector<std::string> names;
-  for (std::string line; std::getline(in, line);)
-    if (!line.empty() && line[0] != '#') names.push_back(line);
-  return names;
-}
 
 }  // namespace
 
 TEST_CASE("trajectories: reference cases cover springs, forcing and prescribed lengths",
           "[simulation][trajectories]") {
-  const auto names = caseNames();
+  const auto names = exotest::caseNames(kDir);
   for (const char* required : {"free_springs_2link.json", "forced_2link.json", "prescribed_3link.json"})
     CHECK(std::find(names.begin(), names.end(), required) != names.end());
 }
 
 TEST_CASE("trajectories: CVODE matches DOP853 references to 1e-7 at every sample",
           "[simulation][trajectories]") {
-  for (const auto& name : caseNames()) {
+  for (const auto& name : exotest::caseNames(kDir)) {
     DYNAMIC_SECTION(name) {
       const YAML::Node c = YAML::LoadFile(kDir + name);
       exodyn::Model model;
@@ -78,7 +64,7 @@ TEST_CASE("trajectories: CVODE matches DOP853 references to 1e-7 at every sample
         li.delta_length = signal(in["delta_length"]);
         inputs.push_back(li);
       }
-      model.setGravity(vec(c["g"]));
+      model.setGravity(exotest::vec(c["g"]));
       REQUIRE(exodyn::validate(model).empty());
 
       exodyn::SimulationOptions o;
@@ -91,14 +77,14 @@ TEST_CASE("trajectories: CVODE matches DOP853 references to 1e-7 at every sample
       const auto n_samples = S["t"].size();
       std::size_t k = 0;
       double worst_q = 0, worst_qd = 0, worst_F = 0, worst_E = 0;
-      const auto r = sim.run(vec(c["q0"]), vec(c["qd0"]), [&](const exodyn::SimulationSample& s) {
+      const auto r = sim.run(exotest::vec(c["q0"]), exotest::vec(c["qd0"]), [&](const exodyn::SimulationSample& s) {
         REQUIRE(k < n_samples);
         CHECK(s.t == Approx(S["t"][k].as<double>()).margin(1e-12));
-        const Eigen::VectorXd q = vec(S["q"][k]), qd = vec(S["qd"][k]);
+        const Eigen::VectorXd q = exotest::vec(S["q"][k]), qd = exotest::vec(S["qd"][k]);
         worst_q = std::max(worst_q, (s.system.q() - q).lpNorm<Eigen::Infinity>());
         worst_qd = std::max(worst_qd, (s.system.qd() - qd).lpNorm<Eigen::Infinity>() /
                                           std::max(1.0, qd.lpNorm<Eigen::Infinity>()));
-        const Eigen::VectorXd F = vec(S["F_prescribed"][k]);
+        const Eigen::VectorXd F = exotest::vec(S["F_prescribed"][k]);
         const auto& acts = s.system.actuators();
         Eigen::Index j = 0;
         for (std::size_t a = 0; a < acts.size(); ++a)
