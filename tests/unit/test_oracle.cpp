@@ -13,8 +13,6 @@ namespace {
 
 const std::string kDir = std::string(EXODYN_TEST_DATA_DIR) + "/oracle/";
 
-
-
 }  // namespace
 
 TEST_CASE("oracle: the case index lists chains 1..6, trees and other gravity vectors", "[oracle]") {
