@@ -1,5 +1,9 @@
 // exodyn benchmarks — the dynamics terms and algorithms, time per call.
 //
+// Algorithms: massMatrix, coriolis, gravity, bias (all of h), inverseDynamics,
+// forwardDynamics_dense (M, h, dense LLT), forwardDynamicsRecursive (O(n)) and
+// factorMass_solveMass (computeFrames + factorMass + one solveMass: the O(n) counterpart of
+// forming M and solving with it).
 // Families (name/n, n = number of links, 3n coordinates):
 //   chain/<algorithm>/n   n = 1, 3, 12, 100, 1000, with Google Benchmark's complexity fit
 //                         over n (O(N) for the O(n) paths, O(N²) for the mass matrix,
@@ -27,7 +31,9 @@ using exodyn::Data;
 using exodyn::Model;
 using exodyn_bench::State;
 
-enum class Algo { MassMatrix, Coriolis, Gravity, Bias, InverseDynamics, FdDense, FdRecursive };
+enum class Algo {
+  MassMatrix, Coriolis, Gravity, Bias, InverseDynamics, FdDense, FdRecursive, MassFactorSolve,
+};
 
 const char* algoName(Algo a) {
   switch (a) {
@@ -38,6 +44,7 @@ const char* algoName(Algo a) {
     case Algo::InverseDynamics: return "inverseDynamics";
     case Algo::FdDense: return "forwardDynamics_dense";
     case Algo::FdRecursive: return "forwardDynamicsRecursive";
+    case Algo::MassFactorSolve: return "factorMass_solveMass";
   }
   return "?";
 }
@@ -60,13 +67,30 @@ void runAlgo(benchmark::State& st, const Model& m) {
       exodyn::forwardDynamics(m, d, s.q, s.qd, s.Q);
       ok = d.llt.info() == Eigen::Success;
     } else {
-      ok = exodyn::forwardDynamicsRecursive(m, d, s.q, s.qd, s.Q);
+      exodyn::forwardDynamicsRecursive(m, d, s.q, s.qd, s.Q);
+      ok = d.mass_factor_info == Eigen::Success;
     }
     const double r = ok ? fdResidual(m, s, d.qdd) : -1.0;
     if (!ok || !(r < 1e-8)) {
       st.SkipWithError(("self-check failed: " + std::string(ok ? "residual " + std::to_string(r)
                                                                 : "factorization failed"))
                            .c_str());
+      return;
+    }
+  }
+  Eigen::VectorXd x = s.Q;
+  if constexpr (algo == Algo::MassFactorSolve) {
+    // Self-check, O(n) at every size: M x = ID(q, 0, x) − ID(q, 0, 0) must equal Q.
+    exodyn::computeFrames(m, d, s.q);
+    exodyn::factorMass(m, d);
+    exodyn::solveMass(m, d, s.Q, x);
+    Data di(m);
+    const Eigen::VectorXd zero = Eigen::VectorXd::Zero(s.Q.size());
+    const Eigen::VectorXd h0 = exodyn::inverseDynamics(m, di, s.q, zero, zero);
+    const Eigen::VectorXd Mx = exodyn::inverseDynamics(m, di, s.q, zero, x) - h0;
+    const double r = (Mx - s.Q).norm() / (1.0 + s.Q.norm());
+    if (d.mass_factor_info != Eigen::Success || !(r < 1e-8)) {
+      st.SkipWithError(("self-check failed: M x - Q residual " + std::to_string(r)).c_str());
       return;
     }
   }
@@ -83,10 +107,14 @@ void runAlgo(benchmark::State& st, const Model& m) {
       benchmark::DoNotOptimize(exodyn::inverseDynamics(m, d, s.q, s.qd, s.qdd).data());
     } else if constexpr (algo == Algo::FdDense) {
       benchmark::DoNotOptimize(exodyn::forwardDynamics(m, d, s.q, s.qd, s.Q).data());
+    } else if constexpr (algo == Algo::FdRecursive) {
+      benchmark::DoNotOptimize(exodyn::forwardDynamicsRecursive(m, d, s.q, s.qd, s.Q).data());
     } else {
-      const bool ok = exodyn::forwardDynamicsRecursive(m, d, s.q, s.qd, s.Q);
-      benchmark::DoNotOptimize(ok);
-      benchmark::DoNotOptimize(d.qdd.data());
+      // The O(n) counterpart of M + LLT + solve: frames, factor, one solve M x = Q.
+      exodyn::computeFrames(m, d, s.q);
+      benchmark::DoNotOptimize(exodyn::factorMass(m, d));
+      exodyn::solveMass(m, d, s.Q, x);
+      benchmark::DoNotOptimize(x.data());
     }
     benchmark::ClobberMemory();
   }
@@ -113,6 +141,7 @@ void registerAll() {
       {Algo::InverseDynamics, &runAlgo<Algo::InverseDynamics>, benchmark::oN, false},
       {Algo::FdDense, &runAlgo<Algo::FdDense>, benchmark::oNCubed, true},
       {Algo::FdRecursive, &runAlgo<Algo::FdRecursive>, benchmark::oN, false},
+      {Algo::MassFactorSolve, &runAlgo<Algo::MassFactorSolve>, benchmark::oN, false},
   };
   for (const Family& f : families) {
     const Runner run = f.run;

@@ -20,6 +20,7 @@
 //   mass/exodyn_massMatrix     massMatrix (full M)
 //   mass_chol/pinocchio_crba_cholesky   CRBA + cholesky::decompose + cholesky::solve
 //   mass_chol/exodyn_massMatrix_llt     massMatrix + Eigen LLT compute + solveInPlace
+//   mass_chol/exodyn_factorMass_solveMass  computeFrames + factorMass + solveMass (O(n))
 //   id/pinocchio_rnea          RNEA
 //   id/exodyn_inverseDynamics  inverseDynamics (O(n))
 // at n = 1, 3, 12, 100 links. After the run, tables of the ratios Pinocchio / exodyn per
@@ -104,7 +105,7 @@ PinState pinocchioState(const pin::Model& model, const exodyn::Model& em, std::u
 
 enum class Op {
   PinAba, PinAbaWorld, PinCrba, PinCrbaCholesky, PinRnea,
-  ExoFdRecursive, ExoFdDense, ExoMass, ExoMassLlt, ExoId,
+  ExoFdRecursive, ExoFdDense, ExoMass, ExoMassLlt, ExoMassFactorSolve, ExoId,
 };
 
 /// One chain per n in both libraries, built once and shared by every Pinocchio family:
@@ -180,16 +181,15 @@ void runExodyn(benchmark::State& st) {
   const exodyn::Model m = exodyn_bench::makeChain(n);
   exodyn::Data d(m);
   const exodyn_bench::State s = exodyn_bench::randomState(m);
-  if (!exodyn::forwardDynamicsRecursive(m, d, s.q, s.qd, s.Q)) {
+  exodyn::forwardDynamicsRecursive(m, d, s.q, s.qd, s.Q);
+  if (d.mass_factor_info != Eigen::Success) {
     st.SkipWithError("exodyn: forwardDynamicsRecursive failed at the benchmark state");
     return;
   }
   Eigen::VectorXd x = s.Q;
   for (auto _ : st) {
     if constexpr (op == Op::ExoFdRecursive) {
-      const bool ok = exodyn::forwardDynamicsRecursive(m, d, s.q, s.qd, s.Q);
-      benchmark::DoNotOptimize(ok);
-      benchmark::DoNotOptimize(d.qdd.data());
+      benchmark::DoNotOptimize(exodyn::forwardDynamicsRecursive(m, d, s.q, s.qd, s.Q).data());
     } else if constexpr (op == Op::ExoFdDense) {
       benchmark::DoNotOptimize(exodyn::forwardDynamics(m, d, s.q, s.qd, s.Q).data());
     } else if constexpr (op == Op::ExoMass) {
@@ -198,6 +198,11 @@ void runExodyn(benchmark::State& st) {
       d.llt.compute(exodyn::massMatrix(m, d, s.q));
       x = s.Q;
       d.llt.solveInPlace(x);
+      benchmark::DoNotOptimize(x.data());
+    } else if constexpr (op == Op::ExoMassFactorSolve) {
+      exodyn::computeFrames(m, d, s.q);
+      benchmark::DoNotOptimize(exodyn::factorMass(m, d));
+      exodyn::solveMass(m, d, s.Q, x);
       benchmark::DoNotOptimize(x.data());
     } else {
       benchmark::DoNotOptimize(exodyn::inverseDynamics(m, d, s.q, s.qd, s.qdd).data());
@@ -222,6 +227,7 @@ const Entry kEntries[] = {
     {"mass/exodyn_massMatrix", &runExodyn<Op::ExoMass>, benchmark::oNSquared},
     {"mass_chol/pinocchio_crba_cholesky", &runPinocchio<Op::PinCrbaCholesky>, benchmark::oNSquared},
     {"mass_chol/exodyn_massMatrix_llt", &runExodyn<Op::ExoMassLlt>, benchmark::oNCubed},
+    {"mass_chol/exodyn_factorMass_solveMass", &runExodyn<Op::ExoMassFactorSolve>, benchmark::oN},
     {"id/pinocchio_rnea", &runPinocchio<Op::PinRnea>, benchmark::oN},
     {"id/exodyn_inverseDynamics", &runExodyn<Op::ExoId>, benchmark::oN},
 };
@@ -232,6 +238,7 @@ const char* const kPairs[][2] = {
     {"fd/pinocchio_aba_world", "fd/exodyn_recursive"},
     {"mass/pinocchio_crba", "mass/exodyn_massMatrix"},
     {"mass_chol/pinocchio_crba_cholesky", "mass_chol/exodyn_massMatrix_llt"},
+    {"mass_chol/pinocchio_crba_cholesky", "mass_chol/exodyn_factorMass_solveMass"},
     {"id/pinocchio_rnea", "id/exodyn_inverseDynamics"},
 };
 
