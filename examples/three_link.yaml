@@ -1,7 +1,9 @@
 # A three-link leg: thigh, shank and foot hanging from a fixed hip at O, each link able
 # to stretch on a stiff axial spring (soft tissue, joint play). The paper's Fig. 4.
 #
-#   exosim eval examples/three_link.yaml
+#   exosim eval examples/three_link.yaml                    # the terms at the initial state
+#   exosim run examples/three_link.yaml -o three_link.csv   # the motion over 3 s
+#   /usr/bin/python3 tools/plot.py three_link.csv -o three_link.png
 #
 # Segment parameters for a 75 kg, 1.75 m adult after D. A. Winter, "Biomechanics and
 # Motor Control of Human Movement" (4th ed., 2009), Table 4.1, rounded:
@@ -13,15 +15,26 @@
 #
 # inertia = mass * (radius of gyration)^2, about the COM.
 #
+# The frame: gravity points along -x ("up" is +x), the walking direction is +y and the
+# lateral axis is z. Why not z up: the angles (phi, psi) are singular where a link points
+# along z (psi = +-pi/2, where phi is undefined), and a leg hanging straight down a z-up
+# frame is exactly there. With gravity along -x the hanging leg has phi = pi, psi = 0: on
+# the equator of the angle chart, as far from the singularity as possible, and swinging
+# forward and back (in the x-y plane) changes phi only.
+#
 # The coordinates are absolute, not joint angles: each link's phi (azimuth, from the x
-# axis) and psi (elevation above the horizontal plane) are measured in the fixed frame.
-# So the knee angle is the difference of the thigh's and the shank's psi, and a force
-# `psi` is the generalized force conjugate to that link's own psi.
-# psi = -pi/2 (straight down) is the one pose where phi is undefined; the pose below
-# keeps every link away from it. Keys: docs/config.md.
+# axis, in the x-y plane) and psi (elevation out of the x-y plane) are measured in the
+# fixed frame. So the knee angle is the difference of the thigh's and the shank's phi, and
+# a force `phi` is the generalized force conjugate to that link's own phi. Keys:
+# docs/config.md.
+#
+# The inputs: a hip motor swinging the thigh with a sinusoidal torque (open loop), a
+# sinusoidal axial load on the shank (the paper's F(t) = F0 sin wt on a link of the leg),
+# which stretches it by up to F0/k = 2 mm, and an ankle motor: a PD controller holding the
+# foot's absolute direction (it would otherwise flail: a triple pendulum is chaotic).
 
 schema_version: 1
-gravity: [0, 0, -9.81]        # m/s^2, z up
+gravity: [-9.81, 0, 0]        # m/s^2: "down" is -x (see above)
 
 links:
   - name: thigh
@@ -33,13 +46,13 @@ links:
     stiffness: 1.0e5          # N/m
     damping: 50.0             # N s/m
     initial:
-      phi: 0.1                # rad: the leg is turned slightly out of the x-z plane
-      psi: -1.2               # rad: 21 degrees forward of straight down
+      phi: 2.9                # rad: 14 degrees forward of hanging (pi)
+      psi: 0.05               # rad: slightly out to the side (abducted)
       length: 0.431           # m: stretched by 1 mm
-      phi_rate: 0.2           # rad/s
-      psi_rate: 1.5           # rad/s: swinging forward
+      phi_rate: 1.0           # rad/s: swinging back
     force:
-      psi: 15.0               # N m: a hip actuator lifting the thigh
+      phi:                    # N m: the hip motor, open loop: 8 sin(3 t)
+        sine: {amplitude: 8.0, omega: 3.0}
 
   - name: shank
     parent: thigh             # the knee, at the thigh's distal end (the default: previous link)
@@ -50,10 +63,13 @@ links:
     stiffness: 1.0e5
     damping: 50.0
     initial:
-      phi: 0.05
-      psi: -1.45              # nearer vertical than the thigh: the knee is flexed
-      psi_rate: -2.0
+      phi: 3.1                # nearer hanging than the thigh: the knee is flexed
+      psi: 0.02
+      phi_rate: 1.5
       # length defaults to rest_length, the rates to 0
+    force:
+      axial:                  # N: an axial load 200 sin(20 t), along the shank
+        sine: {amplitude: 200.0, omega: 20.0}
 
   - name: foot
     parent: shank             # the ankle
@@ -64,5 +80,13 @@ links:
     stiffness: 1.0e5
     damping: 50.0
     initial:
-      psi: -0.15              # pointing forward, toes slightly down
-      psi_rate: 0.5
+      phi: 1.65               # rad: pointing forward (+y, phi = pi/2), toes slightly down
+      psi: 0.0
+    force:                    # the ankle motor: M = kp (reference - angle) + kd (reference' - rate)
+      phi: {pd: {kp: 5.0, kd: 0.3, reference: 1.65}}   # N m/rad, N m s/rad, rad
+      psi: {pd: {kp: 5.0, kd: 0.3, reference: 0.0}}
+
+simulation:                   # exosim run (exosim eval ignores this block)
+  t_end: 3.0                  # s
+  dt_out: 0.005               # s: 601 rows
+  # method bdf, rtol 1e-8, atol 1e-10: the defaults (stiff springs need BDF)

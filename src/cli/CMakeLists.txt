@@ -2,7 +2,8 @@
 #
 #   exosim_core  static library: config loading, diagnostics, eval, JSON writing
 #                (links exodyn::exodyn and yaml-cpp; include directory src/cli)
-#   exosim       the executable (CLI11), written to CMAKE_RUNTIME_OUTPUT_DIRECTORY
+#   exosim       the executable (CLI11), written to CMAKE_RUNTIME_OUTPUT_DIRECTORY; its
+#                `run` subcommand exists when the target exodyn::sim does (SUNDIALS)
 #
 # Expects the including project to define the target exodyn::exodyn.
 
@@ -29,7 +30,9 @@ add_library(exosim_core STATIC
   eval.cpp
   json.cpp
   key_path.cpp
+  output_file.cpp
   schema.cpp
+  table_csv.cpp
 )
 target_include_directories(exosim_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(exosim_core PUBLIC exodyn::exodyn PRIVATE ${EXOSIM_YAML_TARGET})
@@ -41,6 +44,11 @@ add_executable(exosim
   eval_command.cpp
 )
 target_link_libraries(exosim PRIVATE exosim_core CLI11::CLI11)
+if(TARGET exodyn::sim)
+  target_sources(exosim PRIVATE run_command.cpp)
+  target_link_libraries(exosim PRIVATE exodyn::sim)
+  target_compile_definitions(exosim PRIVATE EXOSIM_WITH_RUN)
+endif()
 target_compile_options(exosim PRIVATE ${EXOSIM_WARNINGS})
 if(DEFINED yaml-cpp_VERSION)
   target_compile_definitions(exosim PRIVATE EXOSIM_YAML_CPP_VERSION="${yaml-cpp_VERSION}")

@@ -1,5 +1,5 @@
 // exosim — the subcommands. Each adds itself to the CLI11 app and returns an exit code
-// (exit_codes.hpp). `eval` now; issue 3/4 add `run`, `validate`, `equations`, `template`
+// (exit_codes.hpp). `eval`, `run`; issue 4 adds `validate`, `equations`, `template`
 // as further add*Command functions.
 #pragma once
 
@@ -13,5 +13,9 @@ namespace exosim {
 using CommandAction = std::function<int()>;
 
 CommandAction addEvalCommand(CLI::App& app);
+#ifdef EXOSIM_WITH_RUN
+/// `run` (needs exodyn::sim, i.e. SUNDIALS).
+CommandAction addRunCommand(CLI::App& app);
+#endif
 
 }  // namespace exosim

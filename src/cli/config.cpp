@@ -1,8 +1,10 @@
 #include "config.hpp"
 
+#include <sys/stat.h>
 #include <yaml-cpp/eventhandler.h>
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
@@ -16,19 +18,20 @@
 
 #include "json.hpp"
 #include "schema.hpp"
+#include "table_csv.hpp"
 
 namespace exosim {
 
 // ---------------------------------------------------------------------------------------
 // The key tables: the one place that lists the keys of every map of the config
-// (docs/config.md follows this order). Issue 3 adds the top-level `simulation` block
-// and a link's length mode here; issue 4 adds `angles`.
+// (docs/config.md follows this order). Issue 4 adds `angles`.
 
 const KeyTable& rootKeys() {
   static const KeyTable t = {
       {"schema_version", Need::Optional, "", "the version of the config format, 1"},
       {"gravity", Need::Optional, "[m/s^2]", "the gravity vector"},
       {"links", Need::Required, "", "the list of links"},
+      {"simulation", Need::Optional, "", "the settings of exosim run"},
   };
   return t;
 }
@@ -43,6 +46,7 @@ const KeyTable& linkKeys() {
       {"rest_length", Need::Required, "[m]", "the unstretched length"},
       {"stiffness", Need::Optional, "[N/m]", "the axial stiffness"},
       {"damping", Need::Optional, "[N s/m]", "the axial viscous damping"},
+      {"length", Need::Optional, "", "how the length evolves: mode elastic or prescribed"},
       {"initial", Need::Optional, "", "the initial state"},
       {"force", Need::Optional, "", "the generalized forces"},
   };
@@ -70,6 +74,66 @@ const KeyTable& forceKeys() {
   return t;
 }
 
+const KeyTable& lengthKeys() {
+  static const KeyTable t = {
+      {"mode", Need::Optional, "", "elastic (the default) or prescribed"},
+      {"delta", Need::Optional, "[m]", "the imposed length change delta(t) = l(t) - rest_length"},
+  };
+  return t;
+}
+
+const KeyTable& signalKindKeys() {
+  static const KeyTable t = {
+      {"sine", Need::Optional, "", "offset + amplitude sin(omega t + phase)"},
+      {"table", Need::Optional, "", "values interpolated from a CSV file (time, value)"},
+      {"pd", Need::Optional, "", "a PD motor tracking a reference angle (torques only)"},
+  };
+  return t;
+}
+
+const KeyTable& sineKeys() {
+  static const KeyTable t = {
+      {"offset", Need::Optional, "", "the mean value"},
+      {"amplitude", Need::Required, "", "the amplitude"},
+      {"omega", Need::Required, "[rad/s]", "the angular frequency"},
+      {"phase", Need::Optional, "[rad]", "the phase at t = 0"},
+  };
+  return t;
+}
+
+const KeyTable& tableKeys() {
+  static const KeyTable t = {
+      {"file", Need::Required, "", "the CSV file of (time [s], value) rows"},
+      {"interpolation", Need::Optional, "", "linear or cubic"},
+      {"periodic", Need::Optional, "", "whether the table repeats with its time span as period"},
+  };
+  return t;
+}
+
+const KeyTable& pdKeys() {
+  static const KeyTable t = {
+      {"kp", Need::Required, "[N m/rad]", "the proportional gain"},
+      {"kd", Need::Optional, "[N m s/rad]", "the derivative gain"},
+      {"reference", Need::Required, "[rad]", "the reference angle: a number, sine or table"},
+  };
+  return t;
+}
+
+const KeyTable& simulationKeys() {
+  static const KeyTable t = {
+      {"t_end", Need::Optional, "[s]", "the end time (required by exosim run)"},
+      {"dt_out", Need::Optional, "[s]", "the output sample period"},
+      {"method", Need::Optional, "", "bdf or adams"},
+      {"rtol", Need::Optional, "", "the relative tolerance"},
+      {"atol", Need::Optional, "", "the absolute tolerance: a number or one per state component"},
+      {"max_step", Need::Optional, "[s]", "the largest step (0: no limit)"},
+      {"max_steps", Need::Optional, "", "the step budget of the run"},
+      {"cos_psi_margin", Need::Optional, "", "stop when |cos psi| of a link falls below this"},
+      {"length_margin", Need::Optional, "", "stop when a length falls below this fraction of its rest_length"},
+  };
+  return t;
+}
+
 // ---------------------------------------------------------------------------------------
 
 std::vector<std::string> Config::coordinateNames() const {
@@ -81,6 +145,19 @@ std::vector<std::string> Config::coordinateNames() const {
     out[static_cast<std::size_t>(model.idxPsi(i))] = "psi_" + k;
     out[static_cast<std::size_t>(model.idxLength(i))] = "l_" + k;
   }
+  return out;
+}
+
+std::vector<std::string> Config::stateNames() const {
+  const int n = nlinks();
+  std::vector<std::string> coords;
+  for (int i = 0; i < n; ++i) coords.push_back("phi_" + std::to_string(i + 1));
+  for (int i = 0; i < n; ++i) coords.push_back("psi_" + std::to_string(i + 1));
+  for (int i = 0; i < n; ++i)
+    if (inputs[static_cast<std::size_t>(i)].length_mode == exodyn::LengthMode::Elastic)
+      coords.push_back("l_" + std::to_string(i + 1));
+  std::vector<std::string> out = coords;
+  for (const std::string& name : coords) out.push_back("d" + name);
   return out;
 }
 
@@ -120,7 +197,47 @@ struct StagedLink {
   double state[kStateSize] = {0, 0, 0, 0, 0, 0};
   bool length_given = false;
   exodyn::LinkInputs inputs;
+  /// The length mode could not be read (a bad `length` block): checks that depend on it
+  /// would be noise.
+  bool mode_uncertain = false;
+  bool delta_ok = false;  ///< a prescribed link's delta was read
+  KeyPath delta_path;     ///< where it is
 };
+
+/// Where a signal is used: what its values are and which kinds it may be.
+struct SignalUse {
+  const char* unit;  ///< of its values: "[N m]", "[N]", "[rad]", "[m]"
+  bool allow_pd;     ///< a torque: a PD motor may produce it
+  exodyn::Table::Interpolation interpolation;  ///< a table's default
+};
+const SignalUse kTorqueUse{"[N m]", true, exodyn::Table::Interpolation::Linear};
+const SignalUse kAxialUse{"[N]", false, exodyn::Table::Interpolation::Linear};
+const SignalUse kReferenceUse{"[rad]", false, exodyn::Table::Interpolation::Linear};
+const SignalUse kDeltaUse{"[m]", false, exodyn::Table::Interpolation::Cubic};
+
+std::string signalForms(const SignalUse& use) {
+  return std::string("a number ") + use.unit + " or a map {sine: {...}}, {table: {...}}" +
+         (use.allow_pd ? " or {pd: {...}}" : "");
+}
+
+/// A derived number in a message, to 6 significant digits (not as written in the file).
+std::string rounded(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.6g", v);
+  return buf;
+}
+
+/// The largest table file read [bytes] (a table of 2 numbers a row: some 10 million rows).
+constexpr long long kMaxTableFileSize = 256LL << 20;
+
+bool isAbsolutePath(const std::string& p) { return !p.empty() && p[0] == '/'; }
+
+/// The directory part of a file name ("" for a bare name).
+std::string directoryOf(const std::string& path) {
+  const std::size_t slash = path.rfind('/');
+  if (slash == std::string::npos) return "";
+  return slash == 0 ? "/" : path.substr(0, slash);
+}
 
 bool isInteger(const std::string& s) {
   if (s.empty()) return false;
@@ -215,18 +332,22 @@ std::vector<YAML::Mark> documentStarts(const std::string& text, bool* stuck) {
 
 class Loader {
  public:
-  Loader(ReadContext& ctx, Config& cfg) : ctx_(ctx), cfg_(cfg) {}
+  Loader(ReadContext& ctx, Config& cfg, std::string base_dir)
+      : ctx_(ctx), cfg_(cfg), base_dir_(std::move(base_dir)) {}
 
   void run(const YAML::Node& doc) {
     MapReader root(ctx_, doc, KeyPath(), rootKeys(),
-                   "a map of top-level keys (schema_version, gravity, links)", {1, 1});
+                   "a map of top-level keys (schema_version, gravity, links, simulation)", {1, 1});
     if (!root.ok()) return;
     if (root.has("schema_version")) readSchemaVersion(root);
     if (root.has("gravity")) readGravity(root);
     if (root.has("links")) readLinks(root.value("links"), root.path("links"), root.valueMark("links"));
+    if (root.has("simulation")) readSimulation(root);
     resolveParents();
     build();
     checkModel();
+    checkPrescribed();
+    checkAtolSize();
   }
 
  private:
@@ -317,6 +438,7 @@ class Loader {
       s.link.*f.member = *v;
       s.text[f.key] = r.value(f.key).Scalar();
     }
+    if (r.has("length")) readLength(r, s);
     if (r.has("initial")) readInitial(r, s);
     if (r.has("force")) readForce(r, s);
     links_.push_back(s);
@@ -356,9 +478,19 @@ class Loader {
                 "a map of initial values (phi, psi, length, phi_rate, psi_rate, length_rate)",
                 link.valueMark("initial"));
     if (!m.ok()) return;
+    const bool prescribed = s.inputs.length_mode == exodyn::LengthMode::Prescribed;
     for (int j = 0; j < kStateSize; ++j) {
       const std::string key = kStateKeys[j];
       if (!m.has(key)) continue;
+      if (prescribed && (j == kLength || j == kLengthRate)) {
+        ctx_.diag.error(m.keyMark(key), m.path(key),
+                        j == kLength
+                            ? "the length of a prescribed link is imposed, rest_length + delta(t): "
+                              "its initial length is rest_length + delta(0); remove initial.length"
+                            : "the length of a prescribed link is imposed, rest_length + delta(t): "
+                              "its initial length rate is delta'(0); remove initial.length_rate");
+        continue;
+      }
       const auto v = readFinite(m, key);
       if (!v) continue;
       if (j == kLength && !(*v > 0)) {
@@ -375,18 +507,410 @@ class Loader {
     MapReader m(ctx_, link.value("force"), link.path("force"), forceKeys(),
                 "a map of generalized forces (phi, psi, axial)", link.valueMark("force"));
     if (!m.ok()) return;
-    if (auto v = readSignal(m, "phi")) s.inputs.torque_phi = exodyn::Torque::open(*v);
-    if (auto v = readSignal(m, "psi")) s.inputs.torque_psi = exodyn::Torque::open(*v);
-    if (auto v = readSignal(m, "axial")) s.inputs.axial_force = *v;
+    if (m.has("phi"))
+      if (auto v = readInput(m.value("phi"), m.path("phi"), m.valueMark("phi"), kTorqueUse))
+        s.inputs.torque_phi = *v;
+    if (m.has("psi"))
+      if (auto v = readInput(m.value("psi"), m.path("psi"), m.valueMark("psi"), kTorqueUse))
+        s.inputs.torque_psi = *v;
+    if (m.has("axial")) {
+      if (s.inputs.length_mode == exodyn::LengthMode::Prescribed) {
+        ctx_.diag.error(m.keyMark("axial"), m.path("axial"),
+                        "the length of a prescribed link is imposed: its axial force is an "
+                        "output, F_" + std::to_string(links_.size() + 1) +
+                            " (remove force.axial, or make the link elastic)");
+      } else if (auto v = readInput(m.value("axial"), m.path("axial"), m.valueMark("axial"), kAxialUse)) {
+        s.inputs.axial_force = v->signal;
+      }
+    }
   }
 
-  /// A plain number is a constant signal. Issue 3: a map here selects another kind
-  /// (sine, table; PD for the torques), read by its own key table.
-  std::optional<exodyn::Signal> readSignal(const MapReader& m, const std::string& key) {
-    if (!m.has(key)) return std::nullopt;
-    const auto v = readFinite(m, key);
+  /// `length: {mode: elastic|prescribed, delta: SIGNAL}`.
+  void readLength(const MapReader& link, StagedLink& s) {
+    const YAML::Node& node = link.value("length");
+    if (isPlainScalar(node)) {
+      double v = 0;
+      if (parseNumber(node.Scalar(), &v) != NumberParse::NotANumber) {
+        ctx_.diag.error(link.valueMark("length"), link.path("length"),
+                        "expected a map of length settings (mode, delta), found the number " +
+                            node.Scalar() + "; the unstretched length is 'rest_length', the "
+                            "initial one 'initial.length'");
+        s.mode_uncertain = true;
+        return;
+      }
+    }
+    MapReader m(ctx_, node, link.path("length"), lengthKeys(),
+                "a map of length settings (mode, delta)", link.valueMark("length"));
+    if (!m.ok()) {
+      s.mode_uncertain = true;
+      return;
+    }
+    if (m.has("mode")) {
+      const auto mode = readChoice(ctx_, m.value("mode"), m.path("mode"), m.valueMark("mode"),
+                                   {"elastic", "prescribed"});
+      if (!mode) {
+        s.mode_uncertain = true;
+        return;
+      }
+      s.inputs.length_mode =
+          *mode == "prescribed" ? exodyn::LengthMode::Prescribed : exodyn::LengthMode::Elastic;
+    }
+    const bool prescribed = s.inputs.length_mode == exodyn::LengthMode::Prescribed;
+    if (m.has("delta") && !prescribed) {
+      ctx_.diag.error(m.keyMark("delta"), m.path("delta"),
+                      "delta imposes the length, which needs 'mode: prescribed'; the length of "
+                      "an elastic link (the default mode) is a degree of freedom");
+      return;
+    }
+    if (!prescribed) return;
+    if (!m.has("delta")) {
+      ctx_.diag.error(m.mark(), m.path("delta"),
+                      "missing required key 'delta' (the imposed length change delta(t) = l(t) - "
+                      "rest_length [m], which mode: prescribed needs)");
+      s.mode_uncertain = true;
+      return;
+    }
+    s.delta_path = m.path("delta");
+    if (auto v = readInput(m.value("delta"), m.path("delta"), m.valueMark("delta"), kDeltaUse)) {
+      s.inputs.delta_length = v->signal;
+      s.delta_ok = true;
+    }
+  }
+
+  /// A finite number at `node`, or an error.
+  std::optional<double> readFiniteAt(const YAML::Node& node, const KeyPath& path, SourceMark mark,
+                                     const char* unit) {
+    const auto v = readNumber(ctx_, node, path, mark, unit);
     if (!v) return std::nullopt;
-    return exodyn::Signal::constant(*v);
+    if (!std::isfinite(*v)) {
+      ctx_.diag.error(mark, path, "must be a finite number, found " + node.Scalar());
+      return std::nullopt;
+    }
+    return v;
+  }
+  std::optional<double> readFiniteKey(const MapReader& m, const std::string& key, const char* unit) {
+    return readFiniteAt(m.value(key), m.path(key), m.valueMark(key), unit);
+  }
+
+  /// A signal (docs/config.md, "Signals"): a plain number is a constant; a one-key map names
+  /// its kind, {sine: ...}, {table: ...} or, for torques, {pd: ...}. Returned as a Torque
+  /// (an open-loop one unless it is a PD motor); callers that take no PD use its signal.
+  std::optional<exodyn::Torque> readInput(const YAML::Node& node, const KeyPath& path,
+                                          SourceMark mark, const SignalUse& use) {
+    if (!node.IsMap()) {
+      if (isPlainScalar(node)) {
+        double v = 0;
+        if (parseNumber(node.Scalar(), &v) != NumberParse::NotANumber) {
+          const auto c = readFiniteAt(node, path, mark, use.unit);
+          if (!c) return std::nullopt;
+          return exodyn::Torque::open(exodyn::Signal::constant(*c));
+        }
+      }
+      ctx_.diag.error(mark, path, "expected " + signalForms(use) + ", found " + describe(node));
+      return std::nullopt;
+    }
+    if (node.size() == 0) {
+      ctx_.diag.error(mark, path, "expected " + signalForms(use) + ", found an empty map");
+      return std::nullopt;
+    }
+    MapReader m(ctx_, node, path, signalKindKeys(), signalForms(use), mark);
+    if (!m.ok()) return std::nullopt;
+    std::vector<std::string> kinds;
+    for (auto it = node.begin(); it != node.end(); ++it) {
+      const YAML::Node k = it->first;
+      if (k.IsScalar() && m.has(k.Scalar()) &&
+          std::find(kinds.begin(), kinds.end(), k.Scalar()) == kinds.end())
+        kinds.push_back(k.Scalar());
+    }
+    if (kinds.empty()) return std::nullopt;  // only unknown keys: reported
+    if (kinds.size() > 1) {
+      ctx_.diag.error(m.keyMark(kinds[1]), path.key(kinds[1]),
+                      "a signal has one kind: '" + kinds[0] + "' and '" + kinds[1] +
+                          "' are both given");
+      return std::nullopt;
+    }
+    const std::string& kind = kinds[0];
+    if (kind == "sine") {
+      const auto sig = readSine(m, use);
+      if (!sig) return std::nullopt;
+      return exodyn::Torque::open(*sig);
+    }
+    if (kind == "table") {
+      const auto sig = readTable(m, use);
+      if (!sig) return std::nullopt;
+      return exodyn::Torque::open(*sig);
+    }
+    // pd
+    if (!use.allow_pd) {
+      ctx_.diag.error(m.keyMark("pd"), path.key("pd"),
+                      &use == &kReferenceUse
+                          ? "a PD motor's reference is a number, sine or table, not another PD motor"
+                          : "a PD motor drives an angle: only the torques force.phi and force.psi "
+                            "can be one; this signal is a number, sine or table");
+      return std::nullopt;
+    }
+    MapReader pd(ctx_, m.value("pd"), path.key("pd"), pdKeys(), "a map of PD gains (kp, kd, reference)",
+                 m.valueMark("pd"));
+    if (!pd.ok()) return std::nullopt;
+    bool ok = pd.has("kp") && pd.has("reference");
+    double gains[2] = {0.0, 0.0};
+    const char* const gain_keys[2] = {"kp", "kd"};
+    for (int k = 0; k < 2; ++k) {
+      const std::string key = gain_keys[k];
+      if (!pd.has(key)) continue;
+      const auto v = readFiniteKey(pd, key, pd.spec(key).unit);
+      if (!v) {
+        ok = false;
+      } else if (*v < 0) {
+        ctx_.diag.error(pd.valueMark(key), pd.path(key),
+                        "must be >= 0 " + std::string(pd.spec(key).unit) + ", found " +
+                            pd.value(key).Scalar());
+        ok = false;
+      } else {
+        gains[k] = *v;
+      }
+    }
+    std::optional<exodyn::Torque> ref;
+    if (pd.has("reference"))
+      ref = readInput(pd.value("reference"), pd.path("reference"), pd.valueMark("reference"),
+                      kReferenceUse);
+    if (!ok || !ref) return std::nullopt;
+    return exodyn::Torque::pd(ref->signal, gains[0], gains[1]);
+  }
+
+  std::optional<exodyn::Signal> readSine(const MapReader& kind, const SignalUse& use) {
+    MapReader m(ctx_, kind.value("sine"), kind.path("sine"), sineKeys(),
+                "a map of sine parameters (offset, amplitude, omega, phase)", kind.valueMark("sine"));
+    if (!m.ok()) return std::nullopt;
+    bool ok = m.has("amplitude") && m.has("omega");
+    double v[4] = {0.0, 0.0, 0.0, 0.0};
+    const char* const keys[4] = {"offset", "amplitude", "omega", "phase"};
+    for (int k = 0; k < 4; ++k) {
+      if (!m.has(keys[k])) continue;
+      const char* unit = k < 2 ? use.unit : m.spec(keys[k]).unit;
+      const auto x = readFiniteKey(m, keys[k], unit);
+      if (x)
+        v[k] = *x;
+      else
+        ok = false;
+    }
+    if (!ok) return std::nullopt;
+    return exodyn::Signal::sine(v[0], v[1], v[2], v[3]);
+  }
+
+  std::optional<exodyn::Signal> readTable(const MapReader& kind, const SignalUse& use) {
+    MapReader m(ctx_, kind.value("table"), kind.path("table"), tableKeys(),
+                "a map of table settings (file, interpolation, periodic)", kind.valueMark("table"));
+    if (!m.ok()) return std::nullopt;
+    bool ok = m.has("file");
+    exodyn::Table::Interpolation interp = use.interpolation;
+    bool periodic = false;
+    if (m.has("interpolation")) {
+      const auto c = readChoice(ctx_, m.value("interpolation"), m.path("interpolation"),
+                                m.valueMark("interpolation"), {"linear", "cubic"});
+      if (c)
+        interp = *c == "cubic" ? exodyn::Table::Interpolation::Cubic : exodyn::Table::Interpolation::Linear;
+      else
+        ok = false;
+    }
+    if (m.has("periodic")) {
+      const auto b = readBool(ctx_, m.value("periodic"), m.path("periodic"), m.valueMark("periodic"));
+      if (b)
+        periodic = *b;
+      else
+        ok = false;
+    }
+    if (!m.has("file")) return std::nullopt;
+    const auto name = readText(ctx_, m.value("file"), m.path("file"), m.valueMark("file"),
+                               "a file name (a CSV file of time, value rows)");
+    if (!name) return std::nullopt;
+    if (name->empty()) {
+      ctx_.diag.error(m.valueMark("file"), m.path("file"), "a file name must not be empty");
+      return std::nullopt;
+    }
+    const std::string path = isAbsolutePath(*name) || base_dir_.empty() || base_dir_ == "."
+                                 ? *name
+                                 : (base_dir_ == "/" ? "/" : base_dir_ + "/") + *name;
+    // Only regular files of sane size: a device (/dev/zero) or a FIFO could block or never end.
+    struct stat st {};
+    if (::stat(path.c_str(), &st) == 0 && !S_ISREG(st.st_mode)) {
+      ctx_.diag.error(m.valueMark("file"), m.path("file"),
+                      "cannot read '" + path + "': " +
+                          (S_ISDIR(st.st_mode) ? "Is a directory" : "not a regular file"));
+      return std::nullopt;
+    }
+    if (::stat(path.c_str(), &st) == 0 && st.st_size > kMaxTableFileSize) {
+      ctx_.diag.error(m.valueMark("file"), m.path("file"),
+                      "cannot read '" + path + "': " + std::to_string(st.st_size) +
+                          " bytes, more than a table file may have (" +
+                          std::to_string(kMaxTableFileSize) + ")");
+      return std::nullopt;
+    }
+    std::string text, error;
+    if (!readTextFile(path, &text, &error)) {
+      ctx_.diag.error(m.valueMark("file"), m.path("file"), error);
+      return std::nullopt;
+    }
+    // The file is read even if a setting is wrong: its own errors are reported too.
+    std::vector<CsvError> errors;
+    auto table = makeTable(text, interp, periodic, &errors);
+    for (const CsvError& e : errors)
+      ctx_.diag.errorIn(path, e.mark, m.valueMark("file"), m.path("file"), e.message);
+    if (!table || !ok) return std::nullopt;
+    return exodyn::Signal::fromTable(std::move(table));
+  }
+
+  /// The top-level `simulation:` block (exosim run's settings).
+  void readSimulation(const MapReader& root) {
+    MapReader m(ctx_, root.value("simulation"), root.path("simulation"), simulationKeys(),
+                "a map of simulation settings (t_end, dt_out, method, rtol, atol, ...)",
+                root.valueMark("simulation"));
+    if (!m.ok()) return;
+    SimulationSettings& sim = cfg_.simulation;
+    sim.given = true;
+    // (key, where, lower bound, bound included, upper bound (exclusive) or none)
+    struct Bounded {
+      const char* key;
+      double* into;
+      double lo;
+      bool lo_included;
+      double hi;  // excluded; +inf for none
+    };
+    const double inf = std::numeric_limits<double>::infinity();
+    const Bounded numbers[] = {
+        {"t_end", &sim.t_end, 0.0, false, inf},
+        {"dt_out", &sim.dt_out, 0.0, false, inf},
+        {"rtol", &sim.rtol, 0.0, false, inf},
+        {"max_step", &sim.max_step, 0.0, true, inf},
+        {"cos_psi_margin", &sim.cos_psi_margin, 0.0, true, 1.0},
+        {"length_margin", &sim.length_margin, 0.0, true, 1.0},
+    };
+    for (const Bounded& b : numbers) {
+      if (!m.has(b.key)) continue;
+      const auto v = readFiniteKey(m, b.key, m.spec(b.key).unit);
+      if (!v) continue;
+      const bool lo_ok = b.lo_included ? *v >= b.lo : *v > b.lo;
+      if (!lo_ok || !(*v < b.hi)) {
+        std::string range = std::string(b.lo_included ? ">= " : "> ") + shortestDecimal(b.lo);
+        if (b.hi < inf) range = "in [" + shortestDecimal(b.lo) + ", " + shortestDecimal(b.hi) + ")";
+        const std::string unit = m.spec(b.key).unit;
+        ctx_.diag.error(m.valueMark(b.key), m.path(b.key),
+                        "must be " + range + (unit.empty() ? "" : " " + unit) + ", found " +
+                            m.value(b.key).Scalar());
+        continue;
+      }
+      *b.into = *v;
+      if (std::string(b.key) == "t_end") sim.has_t_end = true;
+    }
+    // The sample count t_end/dt_out must stay an exact integer of a double (and of a long).
+    if (sim.has_t_end && !(sim.t_end / sim.dt_out <= 1e15)) {
+      const std::string key = m.has("dt_out") ? "dt_out" : "t_end";
+      ctx_.diag.error(m.valueMark(key), m.path(key),
+                      "t_end / dt_out = " + rounded(sim.t_end / sim.dt_out) +
+                          " output samples, more than 1e15");
+    }
+    if (m.has("method")) {
+      const auto c = readChoice(ctx_, m.value("method"), m.path("method"), m.valueMark("method"),
+                                {"bdf", "adams"});
+      if (c) sim.method = *c == "adams" ? SimulationSettings::Method::Adams : SimulationSettings::Method::BDF;
+    }
+    if (m.has("max_steps")) {
+      const auto v = readFiniteKey(m, "max_steps", "");
+      if (v) {
+        if (!(*v >= 1) || *v != std::floor(*v) || *v > 9.0e18) {
+          ctx_.diag.error(m.valueMark("max_steps"), m.path("max_steps"),
+                          "must be a whole number >= 1, found " + m.value("max_steps").Scalar());
+        } else {
+          sim.max_steps = static_cast<long>(*v);
+        }
+      }
+    }
+    if (m.has("atol")) readAtol(m);
+  }
+
+  void readAtol(const MapReader& m) {
+    SimulationSettings& sim = cfg_.simulation;
+    const YAML::Node& node = m.value("atol");
+    const KeyPath path = m.path("atol");
+    auto positive = [&](const YAML::Node& e, const KeyPath& p, SourceMark mk) -> std::optional<double> {
+      const auto v = readFiniteAt(e, p, mk, "");
+      if (!v) return std::nullopt;
+      if (!(*v > 0)) {
+        ctx_.diag.error(mk, p, "must be > 0, found " + e.Scalar());
+        return std::nullopt;
+      }
+      return v;
+    };
+    if (node.IsSequence()) {
+      atol_given_as_list_ = true;
+      atol_mark_ = m.valueMark("atol");
+      atol_count_ = node.size();
+      bool ok = true;
+      std::vector<double> values;
+      for (std::size_t k = 0; k < node.size(); ++k) {
+        const YAML::Node e = node[k];
+        const SourceMark mk = e.IsNull() ? m.valueMark("atol") : markOf(e);
+        ctx_.marks.set(path.index(k), mk);
+        const auto v = positive(e, path.index(k), mk);
+        if (v)
+          values.push_back(*v);
+        else
+          ok = false;
+      }
+      if (ok) sim.atol_vector = values;
+      else atol_list_bad_ = true;
+      return;
+    }
+    if (isPlainScalar(node)) {
+      double x = 0;
+      if (parseNumber(node.Scalar(), &x) != NumberParse::NotANumber) {
+        if (const auto v = positive(node, path, m.valueMark("atol"))) sim.atol = *v;
+        return;
+      }
+    }
+    ctx_.diag.error(m.valueMark("atol"), path,
+                    "expected a number or a list with one number per state component, found " +
+                        describe(node));
+  }
+
+  /// A list atol has one entry per state component, which depends on the length modes.
+  void checkAtolSize() {
+    if (!atol_given_as_list_) return;
+    for (const StagedLink& s : links_)
+      if (!s.is_map || s.mode_uncertain) return;
+    if (!links_ok_) return;
+    const std::vector<std::string> names = cfg_.stateNames();
+    if (names.size() == atol_count_) return;
+    std::string list;
+    for (std::size_t k = 0; k < names.size(); ++k) list += (k ? ", " : "") + names[k];
+    ctx_.diag.error(atol_mark_, KeyPath().key("simulation").key("atol"),
+                    "expected " + std::to_string(names.size()) +
+                        " entries, one per state component (" + list + "), found " +
+                        std::to_string(atol_count_));
+    cfg_.simulation.atol_vector.clear();
+  }
+
+  /// A prescribed length must stay positive: l0 + delta(t) > 0 (checked exactly for a
+  /// constant or a sine, at the knots of a table).
+  void checkPrescribed() {
+    for (std::size_t i = 0; i < links_.size(); ++i) {
+      const StagedLink& s = links_[i];
+      if (!s.is_map || !s.delta_ok || s.placeholder.count("rest_length")) continue;
+      const exodyn::Signal& d = s.inputs.delta_length;
+      double lowest = 0;
+      switch (d.kind) {
+        case exodyn::Signal::Kind::Constant: lowest = d.offset; break;
+        case exodyn::Signal::Kind::Sine: lowest = d.offset - std::abs(d.amplitude); break;
+        case exodyn::Signal::Kind::Table:
+          lowest = *std::min_element(d.table->values().begin(), d.table->values().end());
+          break;
+      }
+      const double l0 = s.link.rest_length;
+      if (std::isfinite(l0) && l0 > 0 && !(l0 + lowest > 0))
+        ctx_.diag.error(ctx_.marks.find(s.delta_path), s.delta_path,
+                        "the imposed length rest_length + delta(t) must stay > 0 [m]; it falls to " +
+                            rounded(l0 + lowest) + " m (rest_length " + shortestDecimal(l0) + " m)");
+    }
   }
 
   void resolveParents() {
@@ -449,6 +973,12 @@ class Loader {
       cfg_.qd[m.idxPhi(i)] = s.state[kPhiRate];
       cfg_.qd[m.idxPsi(i)] = s.state[kPsiRate];
       cfg_.qd[m.idxLength(i)] = s.state[kLengthRate];
+      if (s.inputs.length_mode == exodyn::LengthMode::Prescribed) {
+        double dl = 0, dld = 0, dldd = 0;
+        s.inputs.delta_length.eval(0.0, dl, dld, dldd);
+        cfg_.q[m.idxLength(i)] = s.link.rest_length + dl;
+        cfg_.qd[m.idxLength(i)] = dld;
+      }
       // Q at t = 0 (a PD torque, from issue 3 on, depends on the state too).
       const int f = m.idxPhi(i), p = m.idxPsi(i);
       cfg_.Q[f] = s.inputs.torque_phi.value(0.0, cfg_.q[f], cfg_.qd[f]);
@@ -504,11 +1034,15 @@ class Loader {
   std::string gravity_text_[3];
   bool gravity_placeholder_ = false;
   double angle_scale_ = 1.0;  ///< issue 4: `angles: deg` makes it pi/180
+  std::string base_dir_;      ///< relative table files are read from here
+  bool atol_given_as_list_ = false, atol_list_bad_ = false;
+  std::size_t atol_count_ = 0;
+  SourceMark atol_mark_;
 };
 
 }  // namespace
 
-LoadResult loadConfig(const std::string& text, const std::string& source, const LoadOptions&) {
+LoadResult loadConfig(const std::string& text, const std::string& source, const LoadOptions& options) {
   LoadResult res{std::nullopt, Diagnostics(source)};
   Config cfg;
   cfg.source = source;
@@ -537,7 +1071,9 @@ LoadResult loadConfig(const std::string& text, const std::string& source, const 
       res.diagnostics.error({1, 1}, "", "the config is empty; it needs at least a list of 'links'");
     return res;
   }
-  Loader(ctx, cfg).run(doc);
+  const std::string base_dir =
+      !options.base_dir.empty() ? options.base_dir : directoryOf(source == "<stdin>" ? "" : source);
+  Loader(ctx, cfg, base_dir).run(doc);
   if (res.diagnostics.empty()) res.config = std::move(cfg);
   return res;
 }

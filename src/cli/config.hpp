@@ -19,6 +19,25 @@ namespace exosim {
 /// The schema version this exosim reads (`schema_version:` in the config).
 constexpr int kSchemaVersion = 1;
 
+/// The `simulation:` block (docs/config.md), read by `exosim run` and checked by every
+/// command. The values mirror exodyn::SimulationOptions (which needs SUNDIALS, so it is not
+/// used here); defaults are those of docs/config.md.
+struct SimulationSettings {
+  enum class Method { BDF, Adams };
+  bool given = false;           ///< the config has a `simulation` block
+  bool has_t_end = false;       ///< t_end is given (required by `run`)
+  double t_end = 0.0;           ///< [s], > 0
+  double dt_out = 0.01;         ///< [s], > 0
+  Method method = Method::BDF;
+  double rtol = 1e-8;
+  double atol = 1e-10;              ///< used when atol_vector is empty
+  std::vector<double> atol_vector;  ///< one per state component (Config::stateNames())
+  double max_step = 0.0;            ///< [s]; 0: no limit
+  long max_steps = 10000000;
+  double cos_psi_margin = 1e-3;
+  double length_margin = 0.01;
+};
+
 /// A loaded, checked config: exodyn::validate(model) passes and the state is finite.
 struct Config {
   std::string source;  ///< the file name as given (messages start with it)
@@ -26,24 +45,32 @@ struct Config {
   exodyn::Model model;
   std::vector<std::string> names;  ///< link names, in list order (defaulted ones included)
   /// Initial state and generalized forces, 3n each, in exodyn's block order
-  /// [phi_1..phi_n, psi_1..psi_n, l_1..l_n].
+  /// [phi_1..phi_n, psi_1..psi_n, l_1..l_n]. A prescribed link's length and length rate
+  /// are l0 + delta(0) and delta'(0).
   Eigen::VectorXd q, qd, Q;
-  /// Per link, what is applied to it, as exodyn's simulation takes it. In schema
-  /// version 1 a `force` value is a plain number: a constant signal (Torque::open of
-  /// Signal::constant for phi and psi, Signal::constant for axial); issue 3 adds the other
-  /// kinds (sine, table, PD) and the length mode. Q holds their values at t = 0.
+  /// Per link, what is applied to it, as exodyn's simulation takes it: each `force` value
+  /// (a number: a constant; or a sine, a table, a PD motor) and the `length` mode with its
+  /// delta(t). Q holds their values at t = 0 (for a PD motor, at the initial state).
   std::vector<exodyn::LinkInputs> inputs;
+  SimulationSettings simulation;
   SourceMarks marks;  ///< where each key path came from
 
   int nlinks() const { return model.nlinks(); }
   /// "phi_1", ..., "psi_1", ..., "l_1", ... (links numbered from 1, block order).
   std::vector<std::string> coordinateNames() const;
+  /// The state components of a simulation, in the order of docs/simulation.md 1:
+  /// phi_1.., psi_1.., l_i of each elastic link, then the same d-prefixed (dphi_1, ...).
+  std::vector<std::string> stateNames() const;
   /// KeyPath of link i (0-based): links[i].
   static KeyPath linkPath(int i);
 };
 
 /// Options of a load; issue 4 adds `--set key.path=value` overrides here.
-struct LoadOptions {};
+struct LoadOptions {
+  /// The directory that relative table file names are read from. Empty: the directory of
+  /// `source` (the current directory for a bare file name or "<stdin>").
+  std::string base_dir;
+};
 
 struct LoadResult {
   std::optional<Config> config;  ///< set only if there is no error at all
@@ -51,7 +78,8 @@ struct LoadResult {
   bool ok() const { return config.has_value(); }
 };
 
-/// Parses and checks `text`, the contents of the file named `source`.
+/// Parses and checks `text`, the contents of the file named `source`. Reads the CSV files
+/// of `table` signals (their errors are located in them, docs/config.md "Tables").
 LoadResult loadConfig(const std::string& text, const std::string& source,
                       const LoadOptions& options = {});
 

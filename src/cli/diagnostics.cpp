@@ -32,8 +32,8 @@ std::string oneLine(const std::string& s) {
 }  // namespace
 
 std::string formatDiagnostic(const std::string& source_in, const Diagnostic& d_in) {
-  const std::string source = oneLine(source_in);
-  const Diagnostic d{d_in.mark, oneLine(d_in.path), oneLine(d_in.message)};
+  const std::string source = oneLine(d_in.file.empty() ? source_in : d_in.file);
+  const Diagnostic d{d_in.mark, oneLine(d_in.path), oneLine(d_in.message), d_in.file, d_in.anchor};
   std::string out = source;
   if (d.mark.known()) {
     out += ":" + std::to_string(d.mark.line) + ":" + std::to_string(d.mark.column);
@@ -46,7 +46,10 @@ std::string formatDiagnostic(const std::string& source_in, const Diagnostic& d_i
 std::vector<Diagnostic> Diagnostics::sorted() const {
   std::vector<Diagnostic> v = items_;
   auto key = [](const Diagnostic& d) {
-    return std::make_tuple(!d.mark.known(), d.mark.line, d.mark.column);
+    const SourceMark at = d.file.empty() ? d.mark : d.anchor;
+    const SourceMark inner = d.file.empty() ? SourceMark{} : d.mark;
+    return std::make_tuple(!at.known(), at.line, at.column, !d.file.empty(), inner.line,
+                           inner.column);
   };
   std::stable_sort(v.begin(), v.end(),
                    [&](const Diagnostic& a, const Diagnostic& b) { return key(a) < key(b); });
@@ -54,7 +57,7 @@ std::vector<Diagnostic> Diagnostics::sorted() const {
   for (const Diagnostic& d : v) {
     const bool repeat = std::any_of(out.begin(), out.end(), [&](const Diagnostic& o) {
       return o.mark.line == d.mark.line && o.mark.column == d.mark.column && o.path == d.path &&
-             o.message == d.message;
+             o.message == d.message && o.file == d.file;
     });
     if (!repeat) out.push_back(d);
   }

@@ -21,13 +21,21 @@ struct SourceMark {
 };
 
 /// One message. `path` is a KeyPath::str() or empty (e.g. a syntax error).
+///
+/// Most messages are about the config itself. A message about another file the config
+/// refers to (a CSV table) names that file in `file` (its mark is then a position in that
+/// file) and is sorted among the config's messages at `anchor`, the position in the config
+/// of the key that names the file.
 struct Diagnostic {
   SourceMark mark;
   std::string path;
   std::string message;
+  std::string file;   ///< empty: the Diagnostics' source
+  SourceMark anchor;  ///< where in the config `file` is named (when `file` is set)
 };
 
-/// "file:line:col: path: message" (parts that are unknown are left out).
+/// "file:line:col: path: message" (parts that are unknown are left out); `source` unless
+/// the diagnostic names its own file.
 std::string formatDiagnostic(const std::string& source, const Diagnostic& d);
 
 /// Every message about one source, collected rather than thrown: the loader reports all
@@ -37,17 +45,23 @@ class Diagnostics {
   explicit Diagnostics(std::string source = "") : source_(std::move(source)) {}
 
   void error(SourceMark mark, const std::string& path, const std::string& message) {
-    items_.push_back({mark, path, message});
+    items_.push_back({mark, path, message, std::string(), SourceMark{}});
   }
   void error(SourceMark mark, const KeyPath& path, const std::string& message) {
     error(mark, path.str(), message);
+  }
+  /// A message about another file (`file`, at `mark` in it), named in the config at `anchor`.
+  void errorIn(const std::string& file, SourceMark mark, SourceMark anchor, const KeyPath& path,
+               const std::string& message) {
+    items_.push_back({mark, path.str(), message, file, anchor});
   }
 
   bool empty() const { return items_.empty(); }
   std::size_t size() const { return items_.size(); }
   const std::string& source() const { return source_; }
 
-  /// Sorted by line, then column (messages without a position last); exact repeats dropped.
+  /// Sorted by line, then column (messages without a position last; a message about
+  /// another file at its anchor, then by its own position); exact repeats dropped.
   std::vector<Diagnostic> sorted() const;
   /// The sorted messages, formatted, one a line.
   std::vector<std::string> lines() const;

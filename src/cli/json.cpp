@@ -8,13 +8,25 @@
 
 namespace exosim {
 
-std::string shortestDecimal(double v) {
-  if (std::isnan(v)) return "nan";
-  if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
+void appendShortestDecimal(std::string& out, double v) {
+  if (std::isnan(v)) {
+    out += "nan";
+    return;
+  }
+  if (std::isinf(v)) {
+    out += v > 0 ? "inf" : "-inf";
+    return;
+  }
   char buf[64];
   const auto r = std::to_chars(buf, buf + sizeof buf, v);
   if (r.ec != std::errc()) throw std::runtime_error("shortestDecimal: to_chars failed");
-  return std::string(buf, r.ptr);
+  out.append(buf, r.ptr);
+}
+
+std::string shortestDecimal(double v) {
+  std::string s;
+  appendShortestDecimal(s, v);
+  return s;
 }
 
 std::string JsonWriter::number(double v) {

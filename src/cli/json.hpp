@@ -13,6 +13,8 @@ namespace exosim {
 /// "6.123233995736766e-17". Non-finite values give "nan", "inf", "-inf" — for messages
 /// only; JSON writers must not pass them (JSON has no such numbers).
 std::string shortestDecimal(double v);
+/// shortestDecimal(v) appended to `out`, without a temporary string (CSV rows).
+void appendShortestDecimal(std::string& out, double v);
 
 /// Builds JSON text. Only finite numbers may be written: the caller checks first
 /// (a non-finite number throws std::domain_error — a bug, not an input error).

@@ -8,6 +8,9 @@
 #include <vector>
 
 #include <exodyn/version.hpp>
+#ifdef EXOSIM_WITH_RUN
+#include <sundials/sundials_config.h>
+#endif
 
 #include "commands.hpp"
 #include "diagnostics.hpp"
@@ -25,6 +28,9 @@ std::string versionText() {
          "Eigen " + std::to_string(EIGEN_WORLD_VERSION) + "." +    //
          std::to_string(EIGEN_MAJOR_VERSION) + "." + std::to_string(EIGEN_MINOR_VERSION) + "\n" +
          "yaml-cpp " + EXOSIM_YAML_CPP_VERSION + "\n" +  //
+#ifdef EXOSIM_WITH_RUN
+         "SUNDIALS " + SUNDIALS_VERSION + "\n" +  //
+#endif
          "CLI11 " + CLI11_VERSION;
 }
 
@@ -40,9 +46,12 @@ int main(int argc, char** argv) {
   app.footer(std::string("Run 'exosim SUBCOMMAND --help' for a subcommand's options.\n\n") +
              exosim::kExitCodesHelp);
 
-  // One entry per subcommand (issue 3/4: run, validate, equations, template).
+  // One entry per subcommand (issue 4 adds validate, equations, template).
   const std::vector<exosim::CommandAction> commands = {
       exosim::addEvalCommand(app),
+#ifdef EXOSIM_WITH_RUN
+      exosim::addRunCommand(app),
+#endif
   };
 
   // CLI11 would call an unknown subcommand a missing one; name it, with a suggestion.

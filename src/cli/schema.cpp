@@ -230,6 +230,33 @@ std::optional<long> readInteger(ReadContext& ctx, const YAML::Node& node, const 
   return std::nullopt;
 }
 
+std::optional<bool> readBool(ReadContext& ctx, const YAML::Node& node, const KeyPath& path,
+                             SourceMark mark) {
+  if (isPlainScalar(node) && isBoolText(node.Scalar())) return node.Scalar()[0] != 'f' && node.Scalar()[0] != 'F';
+  ctx.diag.error(mark, path, "expected true or false, found " + describe(node));
+  return std::nullopt;
+}
+
+std::optional<std::string> readChoice(ReadContext& ctx, const YAML::Node& node,
+                                      const KeyPath& path, SourceMark mark,
+                                      const std::vector<std::string>& choices) {
+  std::string list;
+  for (std::size_t i = 0; i < choices.size(); ++i)
+    list += (i == 0 ? "" : i + 1 == choices.size() ? " or " : ", ") + choices[i];
+  if (node.IsScalar()) {
+    const std::string& t = node.Scalar();
+    for (const std::string& c : choices)
+      if (t == c) return t;
+    std::string msg = "expected " + list + ", found " + describe(node);
+    const std::string guess = didYouMean(t, choices);
+    if (!guess.empty()) msg += "; did you mean '" + guess + "'?";
+    ctx.diag.error(mark, path, msg);
+    return std::nullopt;
+  }
+  ctx.diag.error(mark, path, "expected " + list + ", found " + describe(node));
+  return std::nullopt;
+}
+
 std::optional<std::string> readText(ReadContext& ctx, const YAML::Node& node,
                                     const KeyPath& path, SourceMark mark, const char* expected) {
   if (node.IsScalar()) return node.Scalar();

@@ -33,6 +33,12 @@ const KeyTable& rootKeys();
 const KeyTable& linkKeys();
 const KeyTable& initialKeys();
 const KeyTable& forceKeys();
+const KeyTable& lengthKeys();      ///< a link's `length: {mode, delta}`
+const KeyTable& signalKindKeys();  ///< the one key of a signal map: sine, table, pd
+const KeyTable& sineKeys();
+const KeyTable& tableKeys();
+const KeyTable& pdKeys();
+const KeyTable& simulationKeys();  ///< the top-level `simulation` block
 
 /// What the loader writes into while it reads.
 struct ReadContext {
@@ -101,6 +107,15 @@ std::optional<double> readNumber(ReadContext& ctx, const MapReader& map, const s
 /// Reads an integer (schema_version).
 std::optional<long> readInteger(ReadContext& ctx, const YAML::Node& node, const KeyPath& path,
                                 SourceMark mark);
+
+/// Reads a boolean (true or false, YAML 1.2 core schema spellings).
+std::optional<bool> readBool(ReadContext& ctx, const YAML::Node& node, const KeyPath& path,
+                             SourceMark mark);
+
+/// Reads one of `choices` (an enumeration such as bdf|adams), with "did you mean".
+std::optional<std::string> readChoice(ReadContext& ctx, const YAML::Node& node,
+                                      const KeyPath& path, SourceMark mark,
+                                      const std::vector<std::string>& choices);
 
 /// Reads a scalar as text (names). Reports a map, sequence or null.
 std::optional<std::string> readText(ReadContext& ctx, const YAML::Node& node,

@@ -4,7 +4,12 @@
 #   cli.good.*     the same on tests/cli/good/*.yaml, plus the expected values beside them
 #   cli.bad.*      one config per kind of error (tests/cli/bad/*.yaml): the messages
 #                  stated in the file's "# expect:" lines, exit code 2, nothing on stdout
+#                  (run with `eval`, or with the command named by a "# command:" line)
 #   cli.usage.*    exit codes and messages of the command line itself
+#   cli.run.*      `exosim run` (when exosim has it, i.e. with exodyn::sim): each example
+#                  and a table-driven config against the CSV/summary contract
+#                  (check_run.py), failures and output files (check_run_io.py), SIGINT
+#                  (sigint.sh), tools/plot.py on a run (cli.run.plot)
 #   cli.core       unit tests of exosim_core (Catch2)
 
 if(NOT TARGET exosim)
@@ -36,6 +41,8 @@ endfunction()
 
 exosim_eval_tests(cli.example.one_link ${EXOSIM_EXAMPLES_DIR}/one_link.yaml 1)
 exosim_eval_tests(cli.example.three_link ${EXOSIM_EXAMPLES_DIR}/three_link.yaml 3)
+exosim_eval_tests(cli.example.two_legs ${EXOSIM_EXAMPLES_DIR}/two_legs.yaml 6)
+exosim_eval_tests(cli.good.table_run ${CMAKE_CURRENT_SOURCE_DIR}/good/table_run.yaml 2)
 exosim_eval_tests(cli.good.tree_state ${CMAKE_CURRENT_SOURCE_DIR}/good/tree_state.yaml 3
                   ${CMAKE_CURRENT_SOURCE_DIR}/good/tree_state.expect.json)
 exosim_eval_tests(cli.good.defaults ${CMAKE_CURRENT_SOURCE_DIR}/good/defaults.yaml 2
@@ -46,9 +53,17 @@ file(GLOB bad_configs CONFIGURE_DEPENDS RELATIVE ${CMAKE_CURRENT_SOURCE_DIR}
      ${CMAKE_CURRENT_SOURCE_DIR}/bad/*.yaml)
 foreach(config IN LISTS bad_configs)
   get_filename_component(name ${config} NAME_WE)
+  file(STRINGS ${CMAKE_CURRENT_SOURCE_DIR}/${config} command_line REGEX "^# command: [a-z]+$")
+  set(command eval)
+  if(command_line MATCHES "^# command: ([a-z]+)$")
+    set(command ${CMAKE_MATCH_1})
+  endif()
+  if(command STREQUAL "run" AND NOT TARGET exodyn::sim)
+    continue()
+  endif()
   add_test(NAME cli.bad.${name}
     COMMAND ${CMAKE_COMMAND} -DEXOSIM=$<TARGET_FILE:exosim> -DEXPECT_FILE=${config}
-            -P ${RUN_EXOSIM} -- eval ${config}
+            -P ${RUN_EXOSIM} -- ${command} ${config}
     WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
 endforeach()
 
@@ -89,6 +104,88 @@ if(EXISTS /dev/full)
     eval good/defaults.yaml)
 endif()
 unset(EXOSIM_USAGE_DEFS)
+
+# ---- exosim run (built when exodyn::sim is) ---------------------------------------------
+if(TARGET exodyn::sim)
+  exosim_usage_test(run_help 0 stdout "Usage: exosim run" run --help)
+  exosim_usage_test(version_sundials 0 stdout "SUNDIALS 6." --version)
+  exosim_usage_test(help_lists_run 0 stdout "run" --help)
+  exosim_usage_test(run_missing_config 2 stderr "CONFIG is required" run)
+  exosim_usage_test(run_missing_file 4 stderr
+    "exosim: cannot read 'bad/no_such_file.yaml': No such file or directory" run bad/no_such_file.yaml)
+  exosim_usage_test(run_bad_config 2 stderr "bad/out_of_range.yaml:4:11: links[0].mass: must be > 0"
+    run bad/out_of_range.yaml -o /dev/null)
+  set(EXOSIM_USAGE_DEFS "-DSTDIN=${EXOSIM_EXAMPLES_DIR}/three_link.yaml")
+  exosim_usage_test(run_stdin 0 stdout "t,phi_1,phi_2,phi_3,psi_1" run -)
+  unset(EXOSIM_USAGE_DEFS)
+  if(EXISTS /dev/full)
+    set(EXOSIM_USAGE_DEFS "-DSTDOUT_FILE=/dev/full")
+    exosim_usage_test(run_stdout_full 4 stderr "exosim: cannot write standard output"
+      run ${EXOSIM_EXAMPLES_DIR}/one_link.yaml)
+    unset(EXOSIM_USAGE_DEFS)
+  endif()
+
+  if(DEFINED EXOSIM_TEST_PYTHON)
+    set(CHECK_RUN ${CMAKE_CURRENT_SOURCE_DIR}/check_run.py)
+    set(RUN_WORK ${CMAKE_CURRENT_BINARY_DIR}/run_work)
+    # cli.run.<name>: the CSV and summary contract; --prescribed checks l = l0 + A sin(w t + p).
+    add_test(NAME cli.run.one_link
+      COMMAND ${EXOSIM_TEST_PYTHON} ${CHECK_RUN} $<TARGET_FILE:exosim> ${EXOSIM_EXAMPLES_DIR}/one_link.yaml
+              --links 1 --parents 0 --actuators Fa_1 --t-end 5 --dt 0.002 --workdir ${RUN_WORK}/one_link)
+    add_test(NAME cli.run.three_link
+      COMMAND ${EXOSIM_TEST_PYTHON} ${CHECK_RUN} $<TARGET_FILE:exosim> ${EXOSIM_EXAMPLES_DIR}/three_link.yaml
+              --links 3 --parents 0,1,2 --actuators M_phi_1,Fa_2,M_phi_3,M_psi_3 --t-end 3 --dt 0.005
+              --workdir ${RUN_WORK}/three_link)
+    add_test(NAME cli.run.two_legs
+      COMMAND ${EXOSIM_TEST_PYTHON} ${CHECK_RUN} $<TARGET_FILE:exosim> ${EXOSIM_EXAMPLES_DIR}/two_legs.yaml
+              --links 6 --parents 0,1,2,0,4,5
+              --actuators M_phi_1,M_psi_1,M_phi_2,M_psi_2,F_2,M_phi_3,M_psi_3,M_phi_4,M_psi_4,M_phi_5,M_psi_5,F_5,M_phi_6,M_psi_6
+              --t-end 4 --dt 0.01
+              --prescribed 2:0.43:0.01:5.236:-0.6 --prescribed 5:0.43:0.01:5.236:2.541593
+              --workdir ${RUN_WORK}/two_legs)
+    add_test(NAME cli.run.tables
+      COMMAND ${EXOSIM_TEST_PYTHON} ${CHECK_RUN} $<TARGET_FILE:exosim> good/table_run.yaml
+              --links 2 --parents 0,1 --actuators M_phi_1,F_2 --t-end 2 --dt 0.01
+              --table-column M_phi_1=good/tables/torque.csv --table-column l_2=good/tables/delta.csv:0.4
+              --workdir ${RUN_WORK}/tables
+      WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+    foreach(case IN ITEMS singular budget unwritable summary_unwritable directory dev_full dev_null
+                          bad_config replace same_file)
+      if(case STREQUAL "dev_full" AND NOT EXISTS /dev/full)
+        continue()
+      endif()
+      add_test(NAME cli.run.${case}
+        COMMAND ${EXOSIM_TEST_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_run_io.py $<TARGET_FILE:exosim>
+                ${case} ${RUN_WORK}/${case}
+        WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+    endforeach()
+  endif()
+  # tools/plot.py on a run (when Debian's matplotlib and PyYAML are installed).
+  if(DEFINED EXOSIM_TEST_PYTHON)
+    execute_process(COMMAND ${EXOSIM_TEST_PYTHON} -c "import matplotlib, yaml"
+                    RESULT_VARIABLE no_matplotlib OUTPUT_QUIET ERROR_QUIET)
+    find_program(EXOSIM_TEST_SH sh)
+    if(no_matplotlib EQUAL 0 AND EXOSIM_TEST_SH)
+      set(plot_work ${CMAKE_CURRENT_BINARY_DIR}/run_work/plot)
+      add_test(NAME cli.run.plot
+        COMMAND ${EXOSIM_TEST_SH} -c "set -e; mkdir -p \"$3\"; rm -f \"$3\"/two_legs.png
+          \"$1\" run \"$2/two_legs.yaml\" -o \"$3/two_legs.csv\" --summary \"$3/two_legs.json\"
+          \"$4\" \"$5\" \"$3/two_legs.csv\" -o \"$3/two_legs.png\" --summary \"$3/two_legs.json\" --config \"$2/two_legs.yaml\"
+          test -s \"$3/two_legs.png\"" plot
+                $<TARGET_FILE:exosim> ${EXOSIM_EXAMPLES_DIR} ${plot_work} ${EXOSIM_TEST_PYTHON}
+                ${CMAKE_CURRENT_SOURCE_DIR}/../../tools/plot.py)
+    else()
+      message(STATUS "tests/cli: matplotlib or PyYAML missing; cli.run.plot is skipped")
+    endif()
+  endif()
+  find_program(EXOSIM_TEST_SH sh)
+  if(EXOSIM_TEST_SH)
+    add_test(NAME cli.run.sigint
+      COMMAND ${EXOSIM_TEST_SH} ${CMAKE_CURRENT_SOURCE_DIR}/sigint.sh $<TARGET_FILE:exosim>
+              run/long.yaml ${CMAKE_CURRENT_BINARY_DIR}/run_work/sigint
+      WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+  endif()
+endif()
 
 # Unit tests of exosim_core.
 if(NOT TARGET Catch2::Catch2)

@@ -17,6 +17,13 @@
 #include "eval.hpp"
 #include "json.hpp"
 #include "key_path.hpp"
+#include "output_file.hpp"
+#include "table_csv.hpp"
+
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+#include <unistd.h>
 
 using exosim::KeyPath;
 
@@ -289,4 +296,214 @@ TEST_CASE("readTextFile names the file and the system's reason") {
   std::string text, error;
   CHECK_FALSE(exosim::readTextFile("/nonexistent/x.yaml", &text, &error));
   CHECK(error == "cannot read '/nonexistent/x.yaml': No such file or directory");
+}
+
+// ---- issue 3: signals, length modes, the simulation block, tables, output files --------
+
+TEST_CASE("signals: a number, a sine, a PD motor; prescribed lengths take delta(0)") {
+  const exosim::Config c = load(R"(gravity: [-9.81, 0, 0]
+links:
+  - name: thigh
+    mass: 7.5
+    inertia: 0.145
+    com_ratio: 0.433
+    rest_length: 0.43
+    stiffness: 1.0e5
+    initial: {phi: 3.0, phi_rate: 0.5}
+    force:
+      phi: {pd: {kp: 400, kd: 40, reference: {sine: {offset: 3.14, amplitude: 0.35, omega: 5, phase: 0.5}}}}
+      psi: {pd: {kp: 10, reference: 0.1}}
+      axial: {sine: {amplitude: 20, omega: 30}}
+  - name: shank
+    mass: 3.49
+    inertia: 0.059
+    com_ratio: 0.433
+    rest_length: 0.43
+    length: {mode: prescribed, delta: {sine: {offset: 0.001, amplitude: 0.01, omega: 5, phase: -0.6}}}
+    force: {phi: 2.5}
+simulation: {t_end: 4, method: adams, atol: [1, 2, 3, 4, 5, 6, 7, 8, 9, 10]}
+)");
+  const exodyn::Model& m = c.model;
+  const exodyn::LinkInputs& a = c.inputs[0];
+  CHECK(a.torque_phi.kind == exodyn::Torque::Kind::PD);
+  CHECK(a.torque_phi.kp == 400.0);
+  CHECK(a.torque_phi.kd == 40.0);
+  CHECK(a.torque_phi.signal.kind == exodyn::Signal::Kind::Sine);
+  CHECK(a.torque_phi.signal.offset == 3.14);
+  CHECK(a.torque_phi.signal.amplitude == 0.35);
+  CHECK(a.torque_phi.signal.omega == 5.0);
+  CHECK(a.torque_phi.signal.phase == 0.5);
+  CHECK(a.torque_psi.kind == exodyn::Torque::Kind::PD);
+  CHECK(a.torque_psi.kd == 0.0);  // the default
+  CHECK(a.torque_psi.signal.offset == 0.1);
+  CHECK(a.axial_force.kind == exodyn::Signal::Kind::Sine);
+  CHECK(a.axial_force.offset == 0.0);
+  CHECK(a.axial_force.phase == 0.0);
+  CHECK(a.length_mode == exodyn::LengthMode::Elastic);
+  // Q at t = 0 at the initial state: the PD law, the sine's value.
+  CHECK(c.Q[m.idxPhi(0)] == a.torque_phi.value(0.0, 3.0, 0.5));
+  CHECK(c.Q[m.idxPsi(0)] == 10.0 * 0.1);
+  CHECK(c.Q[m.idxLength(0)] == 0.0);
+  const exodyn::LinkInputs& b = c.inputs[1];
+  CHECK(b.length_mode == exodyn::LengthMode::Prescribed);
+  CHECK(b.delta_length.kind == exodyn::Signal::Kind::Sine);
+  CHECK(c.q[m.idxLength(1)] == 0.43 + (0.001 + 0.01 * std::sin(-0.6)));
+  CHECK(c.qd[m.idxLength(1)] == 0.01 * 5 * std::cos(-0.6));
+  CHECK(b.torque_phi.signal.offset == 2.5);
+  // The simulation block; the state names follow docs/simulation.md 1.
+  CHECK(c.simulation.given);
+  CHECK(c.simulation.has_t_end);
+  CHECK(c.simulation.t_end == 4.0);
+  CHECK(c.simulation.dt_out == 0.01);
+  CHECK(c.simulation.method == exosim::SimulationSettings::Method::Adams);
+  CHECK(c.simulation.atol_vector.size() == 10);
+  CHECK(c.stateNames() == std::vector<std::string>{"phi_1", "phi_2", "psi_1", "psi_2", "l_1", "dphi_1",
+                                                   "dphi_2", "dpsi_1", "dpsi_2", "dl_1"});
+}
+
+TEST_CASE("simulation defaults are those of docs/config.md, and of exodyn::SimulationOptions") {
+  const exosim::Config c = load("links:\n  - {mass: 1, inertia: 0.1, com_ratio: 0.5, rest_length: 1}\n");
+  const exosim::SimulationSettings& s = c.simulation;
+  CHECK_FALSE(s.given);
+  CHECK_FALSE(s.has_t_end);
+  CHECK(s.dt_out == 0.01);
+  CHECK(s.method == exosim::SimulationSettings::Method::BDF);
+  CHECK(s.rtol == 1e-8);
+  CHECK(s.atol == 1e-10);
+  CHECK(s.atol_vector.empty());
+  CHECK(s.max_step == 0.0);
+  CHECK(s.max_steps == 10000000);
+  CHECK(s.cos_psi_margin == 1e-3);
+  CHECK(s.length_margin == 0.01);
+}
+
+TEST_CASE("table CSV: header, comments, blank lines, CRLF, a byte order mark") {
+  exosim::CsvRows rows;
+  const auto e = exosim::parseTableCsv("\xEF\xBB\xBFtime [s], force [N]\r\n# a comment\r\n\r\n0, 1  # trailing\r\n"
+                                       " 0.5 ,\t-2.5e1\r\n1,1\r\n",
+                                       true, &rows);
+  CHECK(e.empty());
+  CHECK(rows.t == std::vector<double>{0.0, 0.5, 1.0});
+  CHECK(rows.v == std::vector<double>{1.0, -25.0, 1.0});
+  CHECK(rows.t_mark[1].line == 5);
+  CHECK(rows.t_mark[1].column == 2);
+  CHECK(rows.v_mark[1].column == 8);  // after the tab
+}
+
+TEST_CASE("table CSV: every error, located by line and column") {
+  exosim::CsvRows rows;
+  auto msgs = [](const std::vector<exosim::CsvError>& e) {
+    std::vector<std::string> out;
+    for (const auto& x : e) out.push_back(std::to_string(x.mark.line) + ":" + std::to_string(x.mark.column) + " " + x.message);
+    return out;
+  };
+  CHECK(msgs(exosim::parseTableCsv("t,v\n0,1\n1,x\n2,3,4\n3,inf\n2,5\n", false, &rows)) ==
+        std::vector<std::string>{"3:3 column 2 (value): expected a number, found 'x'",
+                                 "4:5 expected 2 columns (time [s], value) separated by a comma, found 3",
+                                 "5:3 column 2 (value): must be a finite number, found inf"});
+  CHECK(msgs(exosim::parseTableCsv("0,1\n1,2\n1,3\n", false, &rows)) ==
+        std::vector<std::string>{"3:1 times must increase strictly: 1 s follows 1 s (line 2)"});
+  CHECK(msgs(exosim::parseTableCsv("", false, &rows)) ==
+        std::vector<std::string>{"1:1 a table needs at least 2 rows (time [s], value), found 0"});
+  CHECK(msgs(exosim::parseTableCsv("0,1\n1,2\n", true, &rows)) ==
+        std::vector<std::string>{"2:3 a periodic table must end on its first value 1 (line 1), found 2"});
+  // Too many errors: the first kMaxCsvErrors, then a count.
+  std::string many;
+  for (int k = 0; k < 30; ++k) many += "x,y\n";
+  many = "0,0\n" + many;
+  const auto e = exosim::parseTableCsv(many, false, &rows);
+  REQUIRE(e.size() == exosim::kMaxCsvErrors + 1);
+  CHECK(e.back().message == "and 40 more errors in this file (not shown)");
+}
+
+TEST_CASE("makeTable builds the library's table and locates what it rejects") {
+  std::vector<exosim::CsvError> errors;
+  const auto t = exosim::makeTable("0,0\n1,2\n2,0\n", exodyn::Table::Interpolation::Cubic, true, &errors);
+  REQUIRE(t);
+  CHECK(errors.empty());
+  CHECK(t->periodic());
+  CHECK(t->interpolation() == exodyn::Table::Interpolation::Cubic);
+  CHECK(t->values() == std::vector<double>{0.0, 2.0, 0.0});
+}
+
+TEST_CASE("messages about a table file are sorted at the config line that names it") {
+  exosim::Diagnostics d("c.yaml");
+  d.error({9, 3}, "b", "later in the config");
+  d.errorIn("t.csv", {2, 1}, {5, 7}, KeyPath().key("a"), "second line of the table");
+  d.errorIn("t.csv", {1, 4}, {5, 7}, KeyPath().key("a"), "first line of the table");
+  d.error({5, 1}, "c", "earlier in the config");
+  CHECK(d.lines() == std::vector<std::string>{"c.yaml:5:1: c: earlier in the config",
+                                              "t.csv:1:4: a: first line of the table",
+                                              "t.csv:2:1: a: second line of the table",
+                                              "c.yaml:9:3: b: later in the config"});
+}
+
+TEST_CASE("tables are read relative to the config's directory") {
+  char dir_template[] = "/tmp/exosim_core_test.XXXXXX";
+  REQUIRE(::mkdtemp(dir_template));
+  const std::string dir = dir_template;
+  { std::ofstream(dir + "/f.csv") << "t,F\n0,1\n1,3\n"; }
+  const std::string text =
+      "links:\n  - {mass: 1, inertia: 0.1, com_ratio: 0.5, rest_length: 1,\n"
+      "     force: {axial: {table: {file: f.csv}}}}\n";
+  exosim::LoadResult r = exosim::loadConfig(text, dir + "/c.yaml");
+  REQUIRE(r.ok());
+  const exodyn::Signal& s = r.config->inputs[0].axial_force;
+  REQUIRE(s.kind == exodyn::Signal::Kind::Table);
+  CHECK(s.table->interpolation() == exodyn::Table::Interpolation::Linear);  // the default
+  CHECK(s.value(0.5) == 2.0);
+  CHECK(r.config->Q[2] == 1.0);
+  // From elsewhere, the same name is not found, and the error names the path tried.
+  exosim::LoadResult bad = exosim::loadConfig(text, "c.yaml", {"/nonexistent-dir"});
+  REQUIRE_FALSE(bad.ok());
+  CHECK(bad.diagnostics.lines()[0] ==
+        "c.yaml:3:36: links[0].force.axial.table.file: cannot read '/nonexistent-dir/f.csv': No such file or directory");
+  std::remove((dir + "/f.csv").c_str());
+  ::rmdir(dir.c_str());
+}
+
+TEST_CASE("OutputFile: the target appears only on commit; abandon leaves nothing") {
+  char dir_template[] = "/tmp/exosim_core_test.XXXXXX";
+  REQUIRE(::mkdtemp(dir_template));
+  const std::string dir = dir_template, path = dir + "/out.csv";
+  auto exists = [](const std::string& p) { return ::access(p.c_str(), F_OK) == 0; };
+  std::string error;
+  {
+    exosim::OutputFile f;
+    REQUIRE(f.open(path, &error));
+    CHECK(exists(f.tempPath()));
+    CHECK(f.write("a,b\n"));
+    CHECK_FALSE(exists(path));
+    const std::string temp = f.tempPath();
+    REQUIRE(f.commit(&error));
+    CHECK_FALSE(exists(temp));
+  }
+  std::ifstream in(path);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  CHECK(ss.str() == "a,b\n");
+  std::string temp;
+  {
+    exosim::OutputFile f;
+    REQUIRE(f.open(path, &error));
+    f.write("partial");
+    temp = f.tempPath();
+  }  // destroyed without commit
+  CHECK_FALSE(exists(temp));
+  std::ifstream again(path);
+  std::stringstream ss2;
+  ss2 << again.rdbuf();
+  CHECK(ss2.str() == "a,b\n");  // untouched
+  exosim::OutputFile g;
+  CHECK_FALSE(g.open(dir + "/missing/x.csv", &error));
+  CHECK(error == "cannot write '" + dir + "/missing/x.csv': No such file or directory");
+  std::remove(path.c_str());
+  ::rmdir(dir.c_str());
+}
+
+TEST_CASE("simulation: the output sample count must stay representable") {
+  const auto e = errors("links:\n  - {mass: 1, inertia: 0.1, com_ratio: 0.5, rest_length: 1}\n"
+                        "simulation: {t_end: 1e300, dt_out: 1e-300}\n");
+  REQUIRE(e.size() == 1);
+  CHECK(e[0] == "test.yaml:3:36: simulation.dt_out: t_end / dt_out = inf output samples, more than 1e15");
 }

@@ -1,0 +1,340 @@
+// exosim run: integrates a config with exodyn::Simulator (CVODE) and writes the trajectory
+// as CSV, optionally a JSON summary (docs/config.md, "exosim run"). Built with exodyn::sim.
+#include <csignal>
+#include <cstring>
+#include <iostream>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <unistd.h>
+
+#include <exodyn/sim/simulator.hpp>
+
+#include "commands.hpp"
+#include "config.hpp"
+#include "exit_codes.hpp"
+#include "json.hpp"
+#include "output_file.hpp"
+
+namespace exosim {
+
+namespace {
+
+// ---- signals ---------------------------------------------------------------------------
+// The first SIGINT (or SIGTERM) asks the run to stop at the next output sample; the rows so
+// far are kept and the files renamed into place. A second one ends the process at once,
+// after removing the temporary files (unlink and _exit are async-signal-safe).
+
+volatile std::sig_atomic_t g_signal = 0;
+constexpr std::size_t kMaxTemp = 2;
+char g_temp[kMaxTemp][4096];
+
+extern "C" void onSignal(int sig) {
+  if (g_signal != 0) {
+    for (auto& t : g_temp)
+      if (t[0]) ::unlink(t);
+    ::_exit(128 + sig);
+  }
+  g_signal = sig;
+}
+
+void rememberTemp(std::size_t slot, const std::string& path) {
+  if (slot >= kMaxTemp) return;
+  if (path.size() + 1 > sizeof g_temp[slot]) return;
+  std::memcpy(g_temp[slot], path.c_str(), path.size() + 1);
+}
+void forgetTemps() {
+  for (auto& t : g_temp) t[0] = '\0';
+}
+
+class SignalGuard {
+ public:
+  SignalGuard() {
+    g_signal = 0;
+    forgetTemps();
+    struct sigaction sa {};
+    sa.sa_handler = onSignal;
+    sigemptyset(&sa.sa_mask);
+    sa.sa_flags = 0;
+    sigaction(SIGINT, &sa, &old_int_);
+    sigaction(SIGTERM, &sa, &old_term_);
+    struct sigaction ign {};
+    ign.sa_handler = SIG_IGN;
+    sigemptyset(&ign.sa_mask);
+    sigaction(SIGPIPE, &ign, &old_pipe_);  // a closed pipe is a write error (exit 4)
+  }
+  ~SignalGuard() {
+    sigaction(SIGINT, &old_int_, nullptr);
+    sigaction(SIGTERM, &old_term_, nullptr);
+    sigaction(SIGPIPE, &old_pipe_, nullptr);
+    forgetTemps();
+  }
+  SignalGuard(const SignalGuard&) = delete;
+  SignalGuard& operator=(const SignalGuard&) = delete;
+
+ private:
+  struct sigaction old_int_ {}, old_term_ {}, old_pipe_ {};
+};
+
+const char* signalName(int sig) { return sig == SIGINT ? "SIGINT" : sig == SIGTERM ? "SIGTERM" : "a signal"; }
+
+// ---- the CSV ---------------------------------------------------------------------------
+
+/// Column names (docs/config.md, "exosim run"): t, the coordinates and rates in block
+/// order, the distal ends, the energies, the actuators.
+std::vector<std::string> csvColumns(const Config& cfg, const exodyn::SimulationSystem& sys) {
+  const int n = cfg.nlinks();
+  std::vector<std::string> cols{"t"};
+  const std::vector<std::string> coords = cfg.coordinateNames();
+  for (const std::string& c : coords) cols.push_back(c);
+  for (const std::string& c : coords) cols.push_back("d" + c);
+  for (int i = 0; i < n; ++i)
+    for (const char* axis : {"x_", "y_", "z_"}) cols.push_back(axis + std::to_string(i + 1));
+  for (const char* e : {"T", "V", "E", "W_in", "D"}) cols.push_back(e);
+  for (const exodyn::Actuator& a : sys.actuators()) cols.push_back(a.name);
+  return cols;
+}
+
+void formatRow(const exodyn::SimulationSample& s, std::string& row) {
+  row.clear();
+  appendShortestDecimal(row, s.t);
+  auto add = [&](double v) {
+    row += ',';
+    appendShortestDecimal(row, v);
+  };
+  const exodyn::SimulationSystem& sys = s.system;
+  for (Eigen::Index k = 0; k < sys.q().size(); ++k) add(sys.q()[k]);
+  for (Eigen::Index k = 0; k < sys.qd().size(); ++k) add(sys.qd()[k]);
+  const auto& distal = s.system.data().distal;
+  for (Eigen::Index i = 0; i < distal.cols(); ++i)
+    for (Eigen::Index a = 0; a < 3; ++a) add(distal(a, i));
+  add(s.T);
+  add(s.V);
+  add(s.E);
+  add(s.work_in);
+  add(s.dissipated);
+  for (Eigen::Index k = 0; k < sys.actuatorForces().size(); ++k) add(sys.actuatorForces()[k]);
+  row += '\n';
+}
+
+// ---- the summary -----------------------------------------------------------------------
+
+std::string jsonNumberOrNull(double v) { return std::isfinite(v) ? JsonWriter::number(v) : "null"; }
+
+const char* statusName(exodyn::SimulationStatus s) {
+  switch (s) {
+    case exodyn::SimulationStatus::Completed: return "completed";
+    case exodyn::SimulationStatus::Singular: return "singular";
+    case exodyn::SimulationStatus::Failed: return "failed";
+    case exodyn::SimulationStatus::Stopped: return "stopped";
+  }
+  return "unknown";
+}
+
+std::string summaryJson(const exodyn::SimulationResult& r, long rows) {
+  const exodyn::SimulationStats& st = r.stats;
+  JsonObject stats;
+  const std::pair<const char*, long> counters[] = {
+      {"steps", st.steps},
+      {"rhs_evals", st.rhs_evals},
+      {"jac_evals", st.jac_evals},
+      {"lin_rhs_evals", st.lin_rhs_evals},
+      {"err_test_fails", st.err_test_fails},
+      {"nonlin_iters", st.nonlin_iters},
+      {"nonlin_conv_fails", st.nonlin_conv_fails},
+      {"root_evals", st.root_evals},
+      {"output_evals", st.output_evals},
+  };
+  std::string stats_json = "{";
+  for (std::size_t k = 0; k < std::size(counters); ++k)
+    stats_json += std::string(k ? ", " : "") + JsonWriter::string(counters[k].first) + ": " +
+                  std::to_string(counters[k].second);
+  stats_json += "}";
+  std::string actuators = "[";
+  for (std::size_t k = 0; k < r.work.size(); ++k) {
+    actuators += std::string(k ? "," : "") + "\n    {\"name\": " + JsonWriter::string(r.work[k].name) +
+                 ", \"positive_work\": " + jsonNumberOrNull(r.work[k].positive) +
+                 ", \"negative_work\": " + jsonNumberOrNull(r.work[k].negative) + "}";
+  }
+  actuators += r.work.empty() ? "]" : "\n  ]";
+  JsonObject o;
+  o.add("status", JsonWriter::string(statusName(r.status)))
+      .add("flag_name", JsonWriter::string(r.flag_name))
+      .add("message", JsonWriter::string(r.message))
+      .add("t_final", jsonNumberOrNull(r.t_final))
+      .add("rows", std::to_string(rows))
+      .add("stats", stats_json)
+      .add("wall_time", jsonNumberOrNull(r.wall_time))
+      .add("work_in", jsonNumberOrNull(r.work_in))
+      .add("dissipated", jsonNumberOrNull(r.dissipated))
+      .add("max_energy_residual", jsonNumberOrNull(r.max_energy_residual))
+      .add("actuators", actuators);
+  return o.str();
+}
+
+// ---- the command -----------------------------------------------------------------------
+
+struct RunArgs {
+  std::string config;
+  std::string output = "-";
+  std::string summary;
+};
+
+exodyn::SimulationOptions optionsOf(const SimulationSettings& s) {
+  exodyn::SimulationOptions o;
+  o.t_start = 0.0;
+  o.t_end = s.t_end;
+  o.dt_out = s.dt_out;
+  o.method = s.method == SimulationSettings::Method::Adams ? exodyn::SimulationOptions::Method::Adams
+                                                          : exodyn::SimulationOptions::Method::BDF;
+  o.rtol = s.rtol;
+  o.atol = s.atol;
+  o.atol_vector = s.atol_vector;
+  o.max_step = s.max_step;
+  o.max_steps = s.max_steps;
+  o.cos_psi_margin = s.cos_psi_margin;
+  o.length_margin = s.length_margin;
+  return o;
+}
+
+int runRun(const RunArgs& args) {
+  std::string text, error;
+  if (!readTextFile(args.config, &text, &error)) {
+    std::cerr << "exosim: " << error << '\n';
+    return kExitIo;
+  }
+  const std::string source = args.config == "-" ? "<stdin>" : args.config;
+  const LoadResult loaded = loadConfig(text, source);
+  if (!loaded.ok()) {
+    loaded.diagnostics.print(std::cerr);
+    return kExitUsage;
+  }
+  const Config& cfg = *loaded.config;
+  if (!cfg.simulation.has_t_end) {
+    Diagnostics diag(source);
+    const KeyPath sim = KeyPath().key("simulation");
+    if (cfg.simulation.given)
+      diag.error(cfg.marks.find(sim), sim.key("t_end"),
+                 "missing required key 't_end' (the end time [s], which exosim run needs)");
+    else
+      diag.error(SourceMark{1, 1}, sim,
+                 "exosim run needs a 'simulation' block with at least t_end, the end time [s] "
+                 "(docs/config.md)");
+    diag.print(std::cerr);
+    return kExitUsage;
+  }
+  if (!args.summary.empty() && args.summary != "-" && args.summary == args.output) {
+    std::cerr << "exosim: --output and --summary name the same file '" << args.summary << "'\n";
+    return kExitUsage;
+  }
+  if (args.summary == "-" && args.output == "-") {
+    std::cerr << "exosim: --output and --summary cannot both be standard output\n";
+    return kExitUsage;
+  }
+
+  SignalGuard signals;
+  OutputFile csv, summary;
+  if (!csv.open(args.output, &error)) {
+    std::cerr << "exosim: " << error << '\n';
+    return kExitIo;
+  }
+  rememberTemp(0, csv.tempPath());
+  if (!args.summary.empty()) {
+    if (!summary.open(args.summary, &error)) {
+      std::cerr << "exosim: " << error << '\n';
+      return kExitIo;
+    }
+    rememberTemp(1, summary.tempPath());
+  }
+
+  exodyn::Simulator sim(cfg.model, cfg.inputs, optionsOf(cfg.simulation));
+  const std::vector<std::string> cols = csvColumns(cfg, sim.system());
+  std::string row;
+  for (std::size_t k = 0; k < cols.size(); ++k) row += (k ? "," : "") + cols[k];
+  row += '\n';
+  csv.write(row);
+
+  long rows = 0;
+  bool have_last = false;
+  double last_t = 0.0;
+  const exodyn::SimulationResult res = sim.run(cfg.q, cfg.qd, [&](const exodyn::SimulationSample& s) {
+    if (g_signal != 0 || csv.failed()) return false;
+    if (have_last && !(s.t > last_t)) return true;  // a failure at an output time: no repeat
+    formatRow(s, row);
+    if (!csv.write(row)) return false;
+    ++rows;
+    have_last = true;
+    last_t = s.t;
+    return g_signal == 0;
+  });
+
+  if (csv.failed()) {  // e.g. a full disk: no partial file is left
+    csv.commit(&error);
+    summary.abandon();
+    std::cerr << "exosim: " << error << '\n';
+    return kExitIo;
+  }
+  exodyn::SimulationResult reported = res;
+  const int sig = g_signal;
+  if (res.status == exodyn::SimulationStatus::Stopped && sig != 0)
+    reported.message = std::string("interrupted by ") + signalName(sig) + " at t = " +
+                       shortestDecimal(res.t_final) + " s";
+  if (!args.summary.empty()) summary.write(summaryJson(reported, rows));
+
+  if (!csv.commit(&error)) {
+    summary.abandon();
+    std::cerr << "exosim: " << error << '\n';
+    return kExitIo;
+  }
+  if (!args.summary.empty() && !summary.commit(&error)) {
+    std::cerr << "exosim: " << error << '\n';
+    return kExitIo;
+  }
+  const std::string where = csv.isStdout() ? std::string("standard output") : "'" + csv.path() + "'";
+  switch (res.status) {
+    case exodyn::SimulationStatus::Completed: return kExitOk;
+    case exodyn::SimulationStatus::Stopped:
+      std::cerr << "exosim: " << reported.message << "; " << rows << " rows written to " << where << '\n';
+      return 128 + (sig != 0 ? sig : SIGINT);
+    case exodyn::SimulationStatus::Singular:
+    case exodyn::SimulationStatus::Failed:
+      break;
+  }
+  std::cerr << "exosim: simulation failed at t = " << shortestDecimal(res.t_final) << " s: " << res.message
+            << '\n';
+  if (rows > 0)
+    std::cerr << "exosim: " << rows << " rows (up to t = " << shortestDecimal(last_t) << " s) written to "
+              << where << '\n';
+  else
+    std::cerr << "exosim: no rows written to " << where << " (the header only)\n";
+  return kExitSimulation;
+}
+
+}  // namespace
+
+CommandAction addRunCommand(CLI::App& app) {
+  CLI::App* cmd = app.add_subcommand(
+      "run",
+      "Integrate the config's system from its initial state to simulation.t_end (SUNDIALS "
+      "CVODE) and write the trajectory as CSV");
+  auto args = std::make_shared<RunArgs>();
+  cmd->add_option("CONFIG", args->config, "the config file (YAML, docs/config.md); '-' reads stdin")
+      ->required();
+  cmd->add_option("-o,--output", args->output,
+                  "the CSV file to write (default: standard output, also '-'); written to a "
+                  "temporary file beside it and renamed into place at the end");
+  cmd->add_option("--summary", args->summary,
+                  "also write a JSON summary (status, CVODE statistics, energy balance, "
+                  "actuator work) to this file ('-': standard output)");
+  cmd->footer(
+      "CSV columns: t, phi_1..phi_n, psi_1..psi_n, l_1..l_n, dphi_1.., dpsi_1.., dl_1.., "
+      "x_i,y_i,z_i of each link's distal end, T, V, E, W_in, D, then one column per actuator "
+      "(M_phi_i, M_psi_i, Fa_i, F_i); SI units, links numbered from 1 (docs/config.md).\n"
+      "On a solver failure or a coordinate singularity the rows up to it are kept and the exit "
+      "code is 3; SIGINT stops the run, keeps the rows and exits with 130.\n\n" +
+      std::string(kExitCodesHelp));
+  return [cmd, args]() { return cmd->parsed() ? runRun(*args) : -1; };
+}
+
+}  // namespace exosim
