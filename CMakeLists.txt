@@ -76,10 +76,47 @@ elseif(MSVC)
   add_compile_options(/W4)
 endif()
 
+# ---- fuzzers (fuzz/, run by tools/ci/fuzz.sh): libFuzzer on exosim's input readers -----
+# A fuzzing build is a build of its own (clang): every target in it is instrumented for
+# libFuzzer's coverage and the sanitizers, so exosim_core is; fuzz/ links libFuzzer's main.
+option(EXODYN_BUILD_FUZZERS "Build the libFuzzer targets in fuzz/ (clang with libFuzzer)" OFF)
+set(EXODYN_FUZZ_SANITIZERS "address,undefined" CACHE STRING
+    "Sanitizers of a fuzzing build (EXODYN_BUILD_FUZZERS), as for -fsanitize=")
+if(EXODYN_BUILD_FUZZERS)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "EXODYN_BUILD_FUZZERS needs clang with libFuzzer, not ${CMAKE_CXX_COMPILER_ID}: "
+                        "configure with -DCMAKE_CXX_COMPILER=clang++ (Debian 12: clang-14, libclang-rt-14-dev)")
+  endif()
+  if(NOT EXODYN_BUILD_CLI)
+    message(FATAL_ERROR "EXODYN_BUILD_FUZZERS needs EXODYN_BUILD_CLI=ON (the fuzzers test exosim_core)")
+  endif()
+  include(CheckCXXSourceCompiles)
+  set(CMAKE_REQUIRED_LINK_OPTIONS -fsanitize=fuzzer,${EXODYN_FUZZ_SANITIZERS})
+  set(CMAKE_REQUIRED_FLAGS -fsanitize=fuzzer,${EXODYN_FUZZ_SANITIZERS})
+  check_cxx_source_compiles([[
+    #include <cstddef>
+    #include <cstdint>
+    extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t*, std::size_t) { return 0; }
+  ]] EXODYN_HAVE_LIBFUZZER)
+  unset(CMAKE_REQUIRED_LINK_OPTIONS)
+  unset(CMAKE_REQUIRED_FLAGS)
+  if(NOT EXODYN_HAVE_LIBFUZZER)
+    message(FATAL_ERROR "EXODYN_BUILD_FUZZERS: ${CMAKE_CXX_COMPILER} cannot link -fsanitize=fuzzer,"
+                        "${EXODYN_FUZZ_SANITIZERS} (Debian 12: apt-get install libclang-rt-14-dev)")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,${EXODYN_FUZZ_SANITIZERS}
+                      -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=${EXODYN_FUZZ_SANITIZERS})
+endif()
+
 # ---- the exosim CLI ------------------------------------------------------------------
 # src/cli/CMakeLists.txt defines exosim_core (static library) and exosim (executable).
 if(EXODYN_BUILD_CLI AND EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/src/cli/CMakeLists.txt")
   add_subdirectory(src/cli)
+endif()
+
+if(EXODYN_BUILD_FUZZERS)
+  add_subdirectory(fuzz)
 endif()
 
 # ---- tests (after src/cli: they link exosim_core when it exists) ----------------------
@@ -92,6 +129,7 @@ endif()
 find_package(benchmark QUIET)
 option(EXODYN_BUILD_BENCH "Build the benchmarks (bench/)" ${benchmark_FOUND})
 if(EXODYN_BUILD_BENCH AND EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/bench/CMakeLists.txt")
+  enable_testing()  # ctest -L bench from the build root, also with the tests off
   add_subdirectory(bench)
 endif()
 

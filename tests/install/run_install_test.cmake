@@ -1,12 +1,27 @@
-# The install test (ctest -L install): installs the current build tree into a prefix under
-# the build directory, then configures, builds and runs tests/install/consumer against it,
-# as a downstream project would: find_package(exodyn REQUIRED), exodyn::exodyn.
+# The install tests (ctest -L install): install the current build tree into a prefix under
+# the build directory, then configure, build and run a downstream project against it, as a
+# downstream project would, with find_package(exodyn ...):
+#   MODE=consumer    tests/install/consumer: exodyn::exodyn (and exodyn::sim with WITH_SIM);
+#                    its output must name this version (install.consumer)
+#   MODE=controller  examples/controller: find_package(exodyn REQUIRED COMPONENTS sim), a
+#                    computed-torque controller closing the loop through the simulator; it
+#                    must exit 0 and print PASS (install.controller)
 #
 # cmake -DEXODYN_BINARY_DIR=... -DEXODYN_VERSION=... -DCONSUMER_SOURCE_DIR=... -DWORK_DIR=...
-#       [-DCONFIG=...] [-DGENERATOR=...] [-DCXX_COMPILER=...] [-DEigen3_DIR=...]
-#       [-DWITH_SIM=1 -DSUNDIALS_DIR=...]
+#       [-DMODE=consumer|controller] [-DCONFIG=...] [-DGENERATOR=...] [-DCXX_COMPILER=...]
+#       [-DCXX_FLAGS=...] [-DEigen3_DIR=...] [-DWITH_SIM=1 -DSUNDIALS_DIR=...]
 #       -P run_install_test.cmake
+#
+# CXX_FLAGS are the build's CMAKE_CXX_FLAGS: a sanitized build (tools/ci/sanitize.sh) builds
+# the downstream project with the same -fsanitize flags, so it runs sanitized too.
 cmake_minimum_required(VERSION 3.16)
+
+if(NOT MODE)
+  set(MODE consumer)
+endif()
+if(NOT MODE MATCHES "^(consumer|controller)$")
+  message(FATAL_ERROR "run_install_test.cmake: MODE must be consumer or controller, not '${MODE}'")
+endif()
 
 foreach(var EXODYN_BINARY_DIR EXODYN_VERSION CONSUMER_SOURCE_DIR WORK_DIR)
   if(NOT ${var})
@@ -49,6 +64,9 @@ endif()
 if(CXX_COMPILER)
   list(APPEND configure_args "-DCMAKE_CXX_COMPILER=${CXX_COMPILER}")
 endif()
+if(CXX_FLAGS)
+  list(APPEND configure_args "-DCMAKE_CXX_FLAGS=${CXX_FLAGS}")
+endif()
 # The Eigen and SUNDIALS this build used; a downstream project finds them the same way.
 foreach(dep Eigen3_DIR SUNDIALS_DIR)
   if(${dep})
@@ -58,7 +76,7 @@ endforeach()
 if(CONFIG)
   list(APPEND configure_args "-DCMAKE_BUILD_TYPE=${CONFIG}")
 endif()
-if(WITH_SIM)  # the build has exodyn::sim: check the component too
+if(MODE STREQUAL "consumer" AND WITH_SIM)  # the build has exodyn::sim: check the component too
   list(APPEND configure_args -DCONSUMER_WITH_SIM=ON)
 endif()
 run("configure consumer" "${CMAKE_COMMAND}" ${configure_args})
@@ -88,6 +106,17 @@ function(find_exe name out)
   endif()
   set(${out} "${exe}" PARENT_SCOPE)
 endfunction()
+
+if(MODE STREQUAL "controller")
+  find_exe(exodyn_controller controller)
+  run("run controller" "${controller}")
+  message("${last_output}")
+  if(NOT last_output MATCHES "\nPASS\n")
+    message(FATAL_ERROR "install test: the controller did not print PASS")
+  endif()
+  message(STATUS "install test: passed")
+  return()
+endif()
 
 find_exe(exodyn_consumer consumer)
 run("run consumer" "${consumer}")

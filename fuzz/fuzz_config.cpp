@@ -1,0 +1,52 @@
+// libFuzzer target: exosim's config loader on arbitrary text (tools/ci/fuzz.sh runs it).
+//
+// The text goes through what `exosim eval` does with a file: exosim::loadConfig (yaml-cpp,
+// the schema, every check), the formatting of every diagnostic, and, for a config that
+// loads, the evaluation of the equations and its JSON. Beyond the sanitizers' findings
+// (crash, leak, undefined behaviour), a broken promise of the loader aborts:
+//   * a config that does not load has at least one diagnostic (no silent failure);
+//   * a config that loads passes exodyn::validate and has a finite state of 3n entries.
+#include <cstddef>
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <optional>
+#include <string>
+
+#include <exodyn/validate.hpp>
+
+#include "config.hpp"
+#include "eval.hpp"
+
+namespace {
+[[noreturn]] void broken(const char* what) {
+  std::fprintf(stderr, "fuzz_config: broken invariant: %s\n", what);
+  std::abort();
+}
+}  // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  const std::string text(reinterpret_cast<const char*>(data), size);
+  const exosim::LoadResult r = exosim::loadConfig(text, "fuzz.yaml");
+  for (const std::string& line : r.diagnostics.lines())
+    if (line.empty()) broken("an empty diagnostic");
+  if (!r.ok()) {
+    if (r.diagnostics.empty()) broken("the config did not load, and nothing says why");
+    return 0;
+  }
+  const exosim::Config& c = *r.config;
+  const long nq = 3L * c.nlinks();
+  if (c.nlinks() < 1) broken("a loaded config without links");
+  if (c.q.size() != nq || c.qd.size() != nq || c.Q.size() != nq) broken("state sizes != 3n");
+  if (!c.q.allFinite() || !c.qd.allFinite() || !c.Q.allFinite()) broken("a non-finite state");
+  if (!exodyn::validate(c.model).empty()) broken("a loaded model that exodyn::validate rejects");
+
+  exosim::Diagnostics diag(c.source);
+  const std::optional<exosim::EvalResult> e = exosim::evaluate(c, diag);
+  if (e) {
+    if (exosim::evalJson(*e).empty()) broken("empty eval JSON");
+  } else if (diag.empty()) {
+    broken("evaluate failed, and nothing says why");
+  }
+  return 0;
+}
