@@ -37,8 +37,11 @@ inline exodyn::Model makeModel(const std::vector<int>& parents, unsigned seed = 
   for (std::size_t i = 0; i < parents.size(); ++i) {
     const double l0 = 0.3 + 0.4 * U(gen);
     const double m = 0.5 + 5.0 * U(gen);
-    model.addLink(makeLink("L" + std::to_string(i + 1), parents[i], m, m * l0 * l0 / 12.0 * U(gen),
-                           0.2 + 0.7 * U(gen), l0, 1e3 * U(gen), 5.0 * U(gen)));
+    // Drawn one by one: the order in which function arguments are evaluated is unspecified
+    // (g++ evaluates these right to left, clang left to right). This is g++'s order.
+    const double c = 5.0 * U(gen), k = 1e3 * U(gen), n = 0.2 + 0.7 * U(gen);
+    const double I = m * l0 * l0 / 12.0 * U(gen);
+    model.addLink(makeLink("L" + std::to_string(i + 1), parents[i], m, I, n, l0, k, c));
   }
   return model;
 }

@@ -70,7 +70,7 @@ class SimulationSystem {
     Q_.setZero(nq);
     Mff_.setZero(nf, nf);
     rhs_f_.setZero(nf);
-    llt_ = Eigen::LLT<Matrix>(nf);
+    llt_.compute(Matrix::Identity(nf, nf));  // sizes the factor: assigning an LLT copies its unset info() (UBSan)
     const int np = static_cast<int>(prescribed_.size());
     qdd0_.setZero(nq);
     unit_.setZero(nq);
@@ -78,7 +78,7 @@ class SimulationSystem {
     S_.setZero(np, np);
     lambda_.setZero(np);
     prescribed_force_.setZero(np);
-    Sllt_ = Eigen::LLT<Matrix>(np);
+    Sllt_.compute(Matrix::Identity(np, np));
     power_.setZero(static_cast<Eigen::Index>(actuators_.size()));
     force_.setZero(static_cast<Eigen::Index>(actuators_.size()));
   }
