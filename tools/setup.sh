@@ -24,9 +24,10 @@ PACKAGES=(
   libyaml-cpp-dev   # exosim configs; the tests' JSON reference data
   libcli11-dev      # exosim's command line
   catch2            # unit tests (2.13)
-  libsundials-dev   # time integration (exodyn::sim, planned)
-  libbenchmark-dev  # benchmarks (bench/, planned)
-  python3           # tools/oracle
+  libsundials-dev   # time integration (exodyn::sim)
+  libbenchmark-dev  # benchmarks (bench/)
+  python3           # the tests' checkers (tests/cli), tools/oracle
+  python3-sympy     # the test that evaluates `exosim equations --format sympy`; tools/oracle
 )
 
 installed() { [[ "$(dpkg-query -W -f='${db:Status-Status}' "$1" 2>/dev/null)" == installed ]]; }

@@ -26,22 +26,28 @@ set(EXOSIM_WARNINGS
 
 add_library(exosim_core STATIC
   config.cpp
+  config_args.cpp
   diagnostics.cpp
+  equations.cpp
   eval.cpp
   json.cpp
   key_path.cpp
   output_file.cpp
+  output_formats.cpp
   schema.cpp
   table_csv.cpp
 )
 target_include_directories(exosim_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(exosim_core PUBLIC exodyn::exodyn PRIVATE ${EXOSIM_YAML_TARGET})
+target_link_libraries(exosim_core PUBLIC exodyn::exodyn CLI11::CLI11 PRIVATE ${EXOSIM_YAML_TARGET})
 target_compile_features(exosim_core PUBLIC cxx_std_17)
 target_compile_options(exosim_core PRIVATE ${EXOSIM_WARNINGS})
 
 add_executable(exosim
   main.cpp
   eval_command.cpp
+  validate_command.cpp
+  equations_command.cpp
+  template_command.cpp
 )
 target_link_libraries(exosim PRIVATE exosim_core CLI11::CLI11)
 if(TARGET exodyn::sim)

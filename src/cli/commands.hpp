@@ -1,6 +1,5 @@
 // exosim — the subcommands. Each adds itself to the CLI11 app and returns an exit code
-// (exit_codes.hpp). `eval`, `run`; issue 4 adds `validate`, `equations`, `template`
-// as further add*Command functions.
+// (exit_codes.hpp).
 #pragma once
 
 #include <CLI/CLI.hpp>
@@ -13,6 +12,9 @@ namespace exosim {
 using CommandAction = std::function<int()>;
 
 CommandAction addEvalCommand(CLI::App& app);
+CommandAction addValidateCommand(CLI::App& app);
+CommandAction addEquationsCommand(CLI::App& app);
+CommandAction addTemplateCommand(CLI::App& app);
 #ifdef EXOSIM_WITH_RUN
 /// `run` (needs exodyn::sim, i.e. SUNDIALS).
 CommandAction addRunCommand(CLI::App& app);

@@ -65,11 +65,14 @@ struct Config {
   static KeyPath linkPath(int i);
 };
 
-/// Options of a load; issue 4 adds `--set key.path=value` overrides here.
+/// Options of a load.
 struct LoadOptions {
   /// The directory that relative table file names are read from. Empty: the directory of
   /// `source` (the current directory for a bare file name or "<stdin>").
   std::string base_dir;
+  /// `--set key.path=value` overrides, applied in order to the parsed YAML before it is
+  /// checked (docs/config.md, "Overrides").
+  std::vector<std::string> overrides;
 };
 
 struct LoadResult {

@@ -1,9 +1,10 @@
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "commands.hpp"
-#include "config.hpp"
+#include "config_args.hpp"
 #include "eval.hpp"
 #include "exit_codes.hpp"
 
@@ -11,20 +12,12 @@ namespace exosim {
 
 namespace {
 
-int runEval(const std::string& path) {
-  std::string text, error;
-  if (!readTextFile(path, &text, &error)) {
-    std::cerr << "exosim: " << error << '\n';
-    return kExitIo;
-  }
-  const std::string source = path == "-" ? "<stdin>" : path;
-  const LoadResult loaded = loadConfig(text, source);
-  if (!loaded.ok()) {
-    loaded.diagnostics.print(std::cerr);
-    return kExitUsage;
-  }
-  Diagnostics diag(source);
-  const auto result = evaluate(*loaded.config, diag);
+int runEval(const ConfigArgs& args) {
+  int rc = kExitOk;
+  const std::optional<Config> cfg = loadConfigArgs(args, &rc);
+  if (!cfg) return rc;
+  Diagnostics diag(cfg->source);
+  const auto result = evaluate(*cfg, diag);
   if (!result) {
     diag.print(std::cerr);
     return kExitUsage;
@@ -44,15 +37,14 @@ CommandAction addEvalCommand(CLI::App& app) {
       "eval",
       "Print the terms of the equations of motion M(q) qdd + h(q, qd) = Q at the config's "
       "initial state, as one JSON object on stdout");
-  auto path = std::make_shared<std::string>();
-  cmd->add_option("CONFIG", *path, "the config file (YAML, docs/config.md); '-' reads stdin")
-      ->required();
+  auto args = std::make_shared<ConfigArgs>();
+  addConfigArgs(*cmd, *args);
   cmd->footer(
       "Output: {\"n\", \"coordinates\", \"q\", \"qd\", \"M\", \"coriolis\", \"gravity\", "
       "\"elastic\", \"damping\", \"Q\", \"qdd\", \"kinetic_energy\", \"potential_energy\"};\n"
       "vectors in the block order [phi_1..phi_n, psi_1..psi_n, l_1..l_n].\n\n" +
       std::string(kExitCodesHelp));
-  return [cmd, path]() { return cmd->parsed() ? runEval(*path) : -1; };
+  return [cmd, args]() { return cmd->parsed() ? runEval(*args) : -1; };
 }
 
 }  // namespace exosim

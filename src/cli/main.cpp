@@ -46,12 +46,15 @@ int main(int argc, char** argv) {
   app.footer(std::string("Run 'exosim SUBCOMMAND --help' for a subcommand's options.\n\n") +
              exosim::kExitCodesHelp);
 
-  // One entry per subcommand (issue 4 adds validate, equations, template).
+  // One entry per subcommand, in the order --help lists them.
   const std::vector<exosim::CommandAction> commands = {
-      exosim::addEvalCommand(app),
 #ifdef EXOSIM_WITH_RUN
       exosim::addRunCommand(app),
 #endif
+      exosim::addEvalCommand(app),
+      exosim::addValidateCommand(app),
+      exosim::addEquationsCommand(app),
+      exosim::addTemplateCommand(app),
   };
 
   // CLI11 would call an unknown subcommand a missing one; name it, with a suggestion.

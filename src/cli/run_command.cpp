@@ -4,6 +4,7 @@
 #include <cstring>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -12,7 +13,7 @@
 #include <exodyn/sim/simulator.hpp>
 
 #include "commands.hpp"
-#include "config.hpp"
+#include "config_args.hpp"
 #include "exit_codes.hpp"
 #include "json.hpp"
 #include "output_file.hpp"
@@ -176,7 +177,7 @@ std::string summaryJson(const exodyn::SimulationResult& r, long rows) {
 // ---- the command -----------------------------------------------------------------------
 
 struct RunArgs {
-  std::string config;
+  ConfigArgs config;
   std::string output = "-";
   std::string summary;
 };
@@ -199,18 +200,20 @@ exodyn::SimulationOptions optionsOf(const SimulationSettings& s) {
 }
 
 int runRun(const RunArgs& args) {
-  std::string text, error;
-  if (!readTextFile(args.config, &text, &error)) {
-    std::cerr << "exosim: " << error << '\n';
-    return kExitIo;
+  int load_rc = kExitOk;
+  const std::optional<Config> loaded = loadConfigArgs(args.config, &load_rc);
+  if (!loaded) return load_rc;
+  const Config& cfg = *loaded;
+  const std::string& source = cfg.source;
+  if (args.config.print_config) {
+    std::cout << effectiveConfigYaml(cfg) << std::flush;
+    if (!std::cout) {
+      std::cerr << "exosim: cannot write to standard output\n";
+      return kExitIo;
+    }
+    return kExitOk;
   }
-  const std::string source = args.config == "-" ? "<stdin>" : args.config;
-  const LoadResult loaded = loadConfig(text, source);
-  if (!loaded.ok()) {
-    loaded.diagnostics.print(std::cerr);
-    return kExitUsage;
-  }
-  const Config& cfg = *loaded.config;
+  std::string error;
   if (!cfg.simulation.has_t_end) {
     Diagnostics diag(source);
     const KeyPath sim = KeyPath().key("simulation");
@@ -319,8 +322,7 @@ CommandAction addRunCommand(CLI::App& app) {
       "Integrate the config's system from its initial state to simulation.t_end (SUNDIALS "
       "CVODE) and write the trajectory as CSV");
   auto args = std::make_shared<RunArgs>();
-  cmd->add_option("CONFIG", args->config, "the config file (YAML, docs/config.md); '-' reads stdin")
-      ->required();
+  addConfigArgs(*cmd, args->config, ConfigArgsOptions{true, true});
   cmd->add_option("-o,--output", args->output,
                   "the CSV file to write (default: standard output, also '-'); written to a "
                   "temporary file beside it and renamed into place at the end");

@@ -187,11 +187,18 @@ if(TARGET exodyn::sim)
   endif()
 endif()
 
+# The tests of each further part of exosim, one file each.
+foreach(part IN ITEMS validate equations template config_features output)
+  include(${CMAKE_CURRENT_SOURCE_DIR}/${part}.cmake)
+endforeach()
+
 # Unit tests of exosim_core.
 if(NOT TARGET Catch2::Catch2)
   find_package(Catch2 2 REQUIRED)
 endif()
-add_executable(exosim_core_tests test_core.cpp)
+# test_core.cpp and one test_<topic>.cpp per part of exosim_core.
+file(GLOB exosim_core_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
+add_executable(exosim_core_tests ${exosim_core_test_sources})
 target_link_libraries(exosim_core_tests PRIVATE exosim_core Catch2::Catch2)
 set_target_properties(exosim_core_tests PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 add_test(NAME cli.core COMMAND exosim_core_tests)

@@ -1,0 +1,2 @@
+// exosim — the trajectory formats of exosim run. TODO: being written.
+#pragma once
