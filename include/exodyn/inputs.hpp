@@ -76,14 +76,20 @@ class Table {
   }
 
  private:
-  /// Knot second derivatives: natural end conditions (m = 0 at both ends), or periodic
-  /// (m and the first derivative continuous across the wrap). Setup only.
+  /// Knot second derivatives m_k: natural end conditions (m = 0 at both ends), or periodic
+  /// (m and the first derivative continuous across the wrap). The continuity of the first
+  /// derivative at knot i gives  h_{i-1}/6 m_{i-1} + (h_{i-1}+h_i)/3 m_i + h_i/6 m_{i+1}
+  ///   = (v_{i+1}-v_i)/h_i - (v_i-v_{i-1})/h_{i-1}  (docs/simulation.md §2.2): tridiagonal,
+  /// cyclic when periodic. Solved in O(n) time and memory (Thomas algorithm; the cyclic
+  /// corners by Sherman–Morrison); the system is strictly diagonally dominant, so no
+  /// pivoting is needed. Setup only.
   void computeSpline() {
     const int n = static_cast<int>(t_.size());
-    const int k = periodic_ ? n - 1 : n;  // unknowns (periodic: m_{n-1} = m_0)
-    Eigen::MatrixXd A = Eigen::MatrixXd::Zero(k, k);
-    Eigen::VectorXd r = Eigen::VectorXd::Zero(k);
-    auto h = [&](int i) {  // interval i (wrapping for periodic)
+    const int k = periodic_ ? n - 1 : n - 2;  // unknowns: periodic m_0..m_{n-2} (m_{n-1} = m_0);
+                                              // natural m_1..m_{n-2}
+    if (k <= 0) return;                       // natural with 2 knots: a straight line
+    const int off = periodic_ ? 0 : 1;        // unknown j is knot j + off
+    auto h = [&](int i) {                     // interval i (wrapping when periodic)
       i = (i % (n - 1) + (n - 1)) % (n - 1);
       return t_[i + 1] - t_[i];
     };
@@ -91,21 +97,60 @@ class Table {
       i = (i % (n - 1) + (n - 1)) % (n - 1);
       return (v_[i + 1] - v_[i]) / (t_[i + 1] - t_[i]);
     };
-    for (int i = 0; i < k; ++i) {
-      const bool end = !periodic_ && (i == 0 || i == n - 1);
-      if (end) {
-        A(i, i) = 1.0;
-        continue;
-      }
-      const double hl = h(i - 1), hr = h(i);
-      A(i, (i - 1 + k) % k) += hl / 6.0;
-      A(i, i) += (hl + hr) / 3.0;
-      A(i, (i + 1) % k) += hr / 6.0;
-      r[i] = dv(i) - dv(i - 1);
+    std::vector<double> a(k), b(k), c(k), r(k);  // sub-, main, super-diagonal, right side
+    for (int j = 0; j < k; ++j) {
+      const int i = j + off;
+      a[j] = h(i - 1) / 6.0;
+      b[j] = (h(i - 1) + h(i)) / 3.0;
+      c[j] = h(i) / 6.0;
+      r[j] = dv(i) - dv(i - 1);
     }
-    const Eigen::VectorXd m = A.partialPivLu().solve(r);
-    for (int i = 0; i < k; ++i) m_[i] = m[i];
-    if (periodic_) m_[n - 1] = m_[0];
+    std::vector<double> x(k), work(k);
+    if (!periodic_) {
+      solveTridiagonal(a, b, c, r, x, work);  // a[0], c[k-1] multiply the m = 0 ends
+      for (int j = 0; j < k; ++j) m_[j + 1] = x[j];
+      return;
+    }
+    if (k == 1) {  // one interval: m_0 = m_1 and a zero right side
+      m_[0] = m_[1] = r[0] / (a[0] + b[0] + c[0]);
+      return;
+    }
+    if (k == 2) {  // the two corners fall on the off-diagonal
+      const double p = a[0] + c[0], q = a[1] + c[1], det = b[0] * b[1] - p * q;
+      m_[0] = (r[0] * b[1] - p * r[1]) / det;
+      m_[1] = (b[0] * r[1] - q * r[0]) / det;
+      m_[2] = m_[0];
+      return;
+    }
+    // Cyclic: A = T + u v^T with corners A(0,k-1) = beta = a[0], A(k-1,0) = alpha = c[k-1];
+    // u = (gamma, 0.., alpha), v = (1, 0.., beta/gamma), T's diagonal corrected to match.
+    const double alpha = c[k - 1], beta = a[0], gamma = -b[0];
+    std::vector<double> bb = b, u(k, 0.0), z(k);
+    bb[0] -= gamma;
+    bb[k - 1] -= alpha * beta / gamma;
+    solveTridiagonal(a, bb, c, r, x, work);
+    u[0] = gamma;
+    u[k - 1] = alpha;
+    solveTridiagonal(a, bb, c, u, z, work);
+    const double fact = (x[0] + beta * x[k - 1] / gamma) / (1.0 + z[0] + beta * z[k - 1] / gamma);
+    for (int j = 0; j < k; ++j) m_[j] = x[j] - fact * z[j];
+    m_[n - 1] = m_[0];
+  }
+
+  /// Thomas algorithm for the tridiagonal system with sub-diagonal a (a[0] unused),
+  /// diagonal b, super-diagonal c (c[k-1] unused): x = T^{-1} r.
+  static void solveTridiagonal(const std::vector<double>& a, const std::vector<double>& b,
+                               const std::vector<double>& c, const std::vector<double>& r,
+                               std::vector<double>& x, std::vector<double>& work) {
+    const std::size_t k = b.size();
+    double beta = b[0];
+    x[0] = r[0] / beta;
+    for (std::size_t j = 1; j < k; ++j) {
+      work[j] = c[j - 1] / beta;
+      beta = b[j] - a[j] * work[j];
+      x[j] = (r[j] - a[j] * x[j - 1]) / beta;
+    }
+    for (std::size_t j = k - 1; j-- > 0;) x[j] -= work[j + 1] * x[j + 1];
   }
 
   std::vector<double> t_, v_, m_;

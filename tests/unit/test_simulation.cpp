@@ -4,6 +4,7 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <random>
 #include <limits>
 
 #include "exodyn/sim/simulator.hpp"
@@ -353,6 +354,60 @@ TEST_CASE("tables interpolate linearly, by natural and by periodic cubic splines
                     Catch::Contains("increase strictly"));
   CHECK_THROWS_WITH(Table({0.0, 1.0}, {1.0, 2.0}, Table::Interpolation::Cubic, true),
                     Catch::Contains("periodic"));
+}
+
+TEST_CASE("cubic tables are C2 splines through their knots, natural or periodic, for any size",
+          "[inputs]") {
+  using exodyn::Table;
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> step(0.05, 0.6), val(-2.0, 2.0);
+  // The defining properties, checked at the knots from the evaluated interpolant: it passes
+  // through the knots, its rate and acceleration are continuous there (C2), and the ends
+  // have zero acceleration (natural) or match across the wrap (periodic).
+  for (int rows : {2, 3, 4, 5, 17, 400}) {
+    for (bool periodic : {false, true}) {
+      std::vector<double> t{0.3}, v{val(rng)};
+      for (int k = 1; k < rows; ++k) {
+        t.push_back(t.back() + step(rng));
+        v.push_back(val(rng));
+      }
+      if (periodic) v.back() = v.front();
+      const Table tab(t, v, Table::Interpolation::Cubic, periodic);
+      INFO("rows " << rows << (periodic ? " periodic" : " natural"));
+      double scale = 0.0, x, xr, xa;
+      for (std::size_t k = 0; k < t.size(); ++k) {
+        tab.eval(t[k], x, xr, xa);
+        CHECK(x == Approx(v[k]).margin(1e-12));
+        scale = std::max(scale, std::abs(xa));
+      }
+      const double e = 1e-7;
+      for (std::size_t k = periodic ? 0 : 1; k + 1 < t.size(); ++k) {
+        double l, lr, la, r, rr, ra;
+        tab.eval((k == 0 ? t.back() : t[k]) - e, l, lr, la);
+        tab.eval(t[k] + e, r, rr, ra);
+        CHECK(lr == Approx(rr).margin(1e-5 * (1.0 + scale)));
+        CHECK(la == Approx(ra).margin(1e-5 * (1.0 + scale)));
+      }
+      if (!periodic) {
+        tab.eval(t.front() + 1e-12, x, xr, xa);
+        CHECK(xa == Approx(0.0).margin(1e-9 * (1.0 + scale)));
+        tab.eval(t.back() - 1e-12, x, xr, xa);
+        CHECK(xa == Approx(0.0).margin(1e-9 * (1.0 + scale)));
+      }
+    }
+  }
+  // 200k rows: O(n) setup (a dense solve would need 320 GB).
+  std::vector<double> t(200000), v(200000);
+  for (std::size_t k = 0; k < t.size(); ++k) {
+    t[k] = 1e-3 * static_cast<double>(k);
+    v[k] = std::sin(t[k]);
+  }
+  v.back() = v.front();
+  const Table big(t, v, Table::Interpolation::Cubic, true);
+  double x, xr, xa;
+  big.eval(100.00005, x, xr, xa);
+  CHECK(x == Approx(std::sin(100.00005)).margin(1e-9));
+  CHECK(xr == Approx(std::cos(100.00005)).margin(1e-6));
 }
 
 TEST_CASE("the O(n) and the dense right-hand sides agree, with and without prescribed lengths",
