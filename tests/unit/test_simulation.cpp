@@ -41,15 +41,21 @@ exotest::State gentle(const exodyn::Model& m, unsigned seed) {
   return s;
 }
 
-/// Vertical angular momentum L_z = Σ m_i (c_i × ċ_i)_z + I_i cos²ψ_i φ̇_i, from positions.
-double angularMomentumZ(const exodyn::Model& m, exodyn::Data& d, const Eigen::VectorXd& q,
-                        const Eigen::VectorXd& qd) {
+/// Angular momentum about the unit axis a: a · Σ (m_i c_i × ċ_i + I_i e_i × ė_i), with e_i
+/// the link's direction (cos ψ cos φ, cos ψ sin φ, sin ψ) — a slender rod has no inertia
+/// about its own axis (docs/model.md §1). From positions and the angles, not from M.
+double angularMomentumAbout(const Eigen::Vector3d& a, const exodyn::Model& m, exodyn::Data& d,
+                            const Eigen::VectorXd& q, const Eigen::VectorXd& qd) {
   exodyn::forwardKinematics(m, d, q, qd);
   double L = 0.0;
   for (int i = 0; i < m.nlinks(); ++i) {
+    const double f = q[m.idxPhi(i)], p = q[m.idxPsi(i)], fd = qd[m.idxPhi(i)], pd = qd[m.idxPsi(i)];
+    const Eigen::Vector3d e(std::cos(p) * std::cos(f), std::cos(p) * std::sin(f), std::sin(p));
+    const Eigen::Vector3d ed(-std::sin(p) * std::cos(f) * pd - std::cos(p) * std::sin(f) * fd,
+                             -std::sin(p) * std::sin(f) * pd + std::cos(p) * std::cos(f) * fd,
+                             std::cos(p) * pd);
     const Eigen::Vector3d c = d.com.col(i), v = d.com_velocity.col(i);
-    const double cp = std::cos(q[m.idxPsi(i)]);
-    L += m.link(i).mass * (c.x() * v.y() - c.y() * v.x()) + m.link(i).inertia * cp * cp * qd[m.idxPhi(i)];
+    L += a.dot(m.link(i).mass * c.cross(v) + m.link(i).inertia * e.cross(ed));
   }
   return L;
 }
@@ -85,12 +91,24 @@ TEST_CASE("free undamped motion conserves energy to 1e-9 over 10 s", "[simulatio
   }
 }
 
-TEST_CASE("vertical angular momentum is conserved with vertical gravity and no inputs",
+TEST_CASE("angular momentum about the axis of gravity is conserved without inputs",
           "[simulation][physics]") {
+  // Gravity along -x: the chains hang about phi = pi, psi = 0, on the chart's equator, so
+  // the run stays far from the poles (docs/simulation.md §4) and the conservation is tested
+  // on the equations themselves, not through the pole guard. (With g along -z, hanging
+  // links sit at the pole psi = -pi/2.)
+  const Eigen::Vector3d axis(1.0, 0.0, 0.0);
   for (const auto& parents : {std::vector<int>{-1, 0, 1}, std::vector<int>{-1, 0, 0, 2}}) {
-    const auto m = undamped(parents, 12);
+    auto m = undamped(parents, 12);
+    m.setGravity(-9.81 * axis);
     exodyn::Data d(m);
-    const auto s = gentle(m, 12);
+    auto s = exotest::randomState(m, 12);
+    for (int i = 0; i < m.nlinks(); ++i) {
+      s.q[m.idxPhi(i)] = M_PI + 0.4 * s.q[m.idxPhi(i)] / 3.0;  // within 0.4 of hanging
+      s.q[m.idxPsi(i)] *= 0.4;
+      s.q[m.idxLength(i)] = m.link(i).rest_length * (1.0 + 0.002 * (i % 2 ? 1 : -1));
+    }
+    s.qd *= 0.25;
     SimulationOptions o;
     o.t_end = 5.0;
     o.dt_out = 0.1;
@@ -98,16 +116,24 @@ TEST_CASE("vertical angular momentum is conserved with vertical gravity and no i
     o.rtol = 1e-12;
     o.atol = 1e-12;
     exodyn::Simulator sim(m, std::vector<exodyn::LinkInputs>(parents.size()), o);
-    const double L0 = angularMomentumZ(m, d, s.q, s.qd);
-    REQUIRE(std::abs(L0) > 1e-3);  // a case that can fail
-    double worst = 0.0;
+    const double L0 = angularMomentumAbout(axis, m, d, s.q, s.qd);
+    REQUIRE(std::abs(L0) > 1e-2);  // a case that can fail
+    const double Ly0 = angularMomentumAbout(Eigen::Vector3d::UnitY(), m, d, s.q, s.qd);
+    double worst = 0.0, min_cos_psi = 1.0, change_y = 0.0;
     const auto r = sim.run(s.q, s.qd, [&](const exodyn::SimulationSample& x) {
-      worst = std::max(worst, std::abs(angularMomentumZ(m, d, x.system.q(), x.system.qd()) - L0));
+      worst = std::max(worst, std::abs(angularMomentumAbout(axis, m, d, x.system.q(), x.system.qd()) - L0));
+      change_y = std::max(change_y, std::abs(angularMomentumAbout(Eigen::Vector3d::UnitY(), m, d,
+                                                                  x.system.q(), x.system.qd()) - Ly0));
+      for (int i = 0; i < m.nlinks(); ++i)
+        min_cos_psi = std::min(min_cos_psi, std::abs(std::cos(x.system.q()[m.idxPsi(i)])));
       return true;
     });
     REQUIRE(r.ok());
-    INFO("L0 = " << L0 << ", max drift " << worst);
+    INFO("L0 = " << L0 << ", max drift " << worst << ", min |cos psi| " << min_cos_psi);
+    CHECK(min_cos_psi > 0.2);
     CHECK(worst <= 1e-8 * std::abs(L0));
+    // A component across gravity is not conserved: the function above can tell.
+    CHECK(change_y > 1e-3);
   }
 }
 
