@@ -3,6 +3,7 @@
 // test_sim_trajectories.cpp.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 #include <limits>
@@ -303,11 +304,25 @@ TEST_CASE("the step budget and impossible tolerances fail cleanly", "[simulation
     o.t_end = 10.0;
     o.max_steps = 50;
     exodyn::Simulator sim(m, std::vector<exodyn::LinkInputs>(2), o);
-    const auto r = sim.run(s.q, s.qd, nullptr);
+    std::vector<double> times;
+    Eigen::VectorXd last_q;
+    const auto r = sim.run(s.q, s.qd, [&](const exodyn::SimulationSample& x) {
+      times.push_back(x.t);
+      last_q = x.system.q();
+      return true;
+    });
     CHECK(r.status == SimulationStatus::Failed);
     CHECK(r.flag_name == "CV_TOO_MUCH_WORK");
     CHECK_THAT(r.message, Catch::Contains("max_steps = 50"));
     CHECK(r.stats.steps == 50);
+    // The last good state is the final sample, at the time reached, off the output grid.
+    REQUIRE(times.size() >= 2);
+    CHECK(times.back() == r.t_final);
+    CHECK(r.t_final > 0.0);
+    CHECK(std::remainder(r.t_final, o.dt_out) != 0.0);
+    CHECK(std::is_sorted(times.begin(), times.end()));
+    CHECK(std::adjacent_find(times.begin(), times.end()) == times.end());
+    CHECK(last_q.allFinite());
   }
   SECTION("Adams with fixed-point iteration on a stiff spring") {
     SimulationOptions o;

@@ -273,6 +273,7 @@ class Simulator {
         res.flag_name = "CV_TOO_MUCH_WORK";
         res.message = "the step budget (max_steps = " + std::to_string(opt_.max_steps) +
                       ") ran out at t = " + detail::num(t) + " s";
+        emitLastGood(cv.mem, ytmp.get(), on_sample, t, work, diss, E0, res);
         break;
       }
       double tret = t;
@@ -288,6 +289,7 @@ class Simulator {
         if (!nan_report_.empty()) m << ": " << nan_report_;
         else m << worstComponents(cv.mem, ewt.get(), ele.get());
         res.message = m.str();
+        emitLastGood(cv.mem, ytmp.get(), on_sample, t, work, diss, E0, res);
         break;
       }
       // Work integrals and samples over (t, tret], split at each output time.
@@ -422,6 +424,18 @@ class Simulator {
     std::vector<double> yd(static_cast<std::size_t>(sys_.nstate()));
     sys_.rhs(t, y, yd.data());
     return sys_.kinetic() + sys_.potential();
+  }
+
+  /// After a failure at t (the end of the last successful step): the last good state as
+  /// the final sample, unless it was just emitted as an output sample (docs/simulation.md §6).
+  void emitLastGood(void* mem, N_Vector ytmp, const SampleCallback& cb, double t, double work,
+                    double diss, double E0, SimulationResult& res) {
+    if (!(t > res.t_final)) return;  // res.t_final: the time of the last sample emitted
+    if (CVodeGetDky(mem, t, 0, ytmp) != CV_SUCCESS) return;
+    const double* y = N_VGetArrayPointer(ytmp);
+    for (int k = 0; k < sys_.nstate(); ++k)
+      if (!std::isfinite(y[k])) return;
+    emit(cb, t, work, diss, E0, res, y);
   }
 
   /// Evaluates the system at (t, y) (y = nullptr: as left by the last rhs), calls back.
