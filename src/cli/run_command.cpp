@@ -1,6 +1,10 @@
 // exosim run: integrates a config with exodyn::Simulator (CVODE) and writes the trajectory
-// as CSV, optionally a JSON summary (docs/config.md, "exosim run"). Built with exodyn::sim.
+// as CSV, JSON Lines or OpenSim .sto, optionally a JSON summary, with a progress line on a
+// terminal (docs/config.md, "exosim run"). Built with exodyn::sim.
+#include <algorithm>
+#include <chrono>
 #include <csignal>
+#include <cstdio>
 #include <cstring>
 #include <iostream>
 #include <memory>
@@ -8,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include <sys/ioctl.h>
 #include <unistd.h>
 
 #include <exodyn/sim/simulator.hpp>
@@ -17,15 +22,17 @@
 #include "exit_codes.hpp"
 #include "json.hpp"
 #include "output_file.hpp"
+#include "output_formats.hpp"
 
 namespace exosim {
 
 namespace {
 
 // ---- signals ---------------------------------------------------------------------------
-// The first SIGINT (or SIGTERM) asks the run to stop at the next output sample; the rows so
-// far are kept and the files renamed into place. A second one ends the process at once,
-// after removing the temporary files (unlink and _exit are async-signal-safe).
+// The first SIGINT (or SIGTERM) stops the run before the simulator's next internal step
+// (SimulationOptions::stop_flag) or at the next output sample, whichever comes first; the
+// rows so far are kept and the files renamed into place. A second one ends the process at once, after removing the temporary files (unlink
+// and _exit are async-signal-safe).
 
 volatile std::sig_atomic_t g_signal = 0;
 constexpr std::size_t kMaxTemp = 2;
@@ -57,7 +64,9 @@ class SignalGuard {
     struct sigaction sa {};
     sa.sa_handler = onSignal;
     sigemptyset(&sa.sa_mask);
-    sa.sa_flags = 0;
+    // SA_RESTART: a write blocked on a full pipe resumes after the handler instead of
+    // failing with EINTR (which would turn an interruption into exit 4).
+    sa.sa_flags = SA_RESTART;
     sigaction(SIGINT, &sa, &old_int_);
     sigaction(SIGTERM, &sa, &old_term_);
     struct sigaction ign {};
@@ -80,11 +89,11 @@ class SignalGuard {
 
 const char* signalName(int sig) { return sig == SIGINT ? "SIGINT" : sig == SIGTERM ? "SIGTERM" : "a signal"; }
 
-// ---- the CSV ---------------------------------------------------------------------------
+// ---- the trajectory ---------------------------------------------------------------------
 
-/// Column names (docs/config.md, "exosim run"): t, the coordinates and rates in block
+/// Column names (docs/config.md, "The columns"): t, the coordinates and rates in block
 /// order, the distal ends, the energies, the actuators.
-std::vector<std::string> csvColumns(const Config& cfg, const exodyn::SimulationSystem& sys) {
+std::vector<std::string> trajectoryColumns(const Config& cfg, const exodyn::SimulationSystem& sys) {
   const int n = cfg.nlinks();
   std::vector<std::string> cols{"t"};
   const std::vector<std::string> coords = cfg.coordinateNames();
@@ -97,27 +106,80 @@ std::vector<std::string> csvColumns(const Config& cfg, const exodyn::SimulationS
   return cols;
 }
 
-void formatRow(const exodyn::SimulationSample& s, std::string& row) {
-  row.clear();
-  appendShortestDecimal(row, s.t);
-  auto add = [&](double v) {
-    row += ',';
-    appendShortestDecimal(row, v);
-  };
+/// The values of one sample, in the order of trajectoryColumns().
+void sampleValues(const exodyn::SimulationSample& s, std::vector<double>& v) {
+  v.clear();
+  v.push_back(s.t);
   const exodyn::SimulationSystem& sys = s.system;
-  for (Eigen::Index k = 0; k < sys.q().size(); ++k) add(sys.q()[k]);
-  for (Eigen::Index k = 0; k < sys.qd().size(); ++k) add(sys.qd()[k]);
+  for (Eigen::Index k = 0; k < sys.q().size(); ++k) v.push_back(sys.q()[k]);
+  for (Eigen::Index k = 0; k < sys.qd().size(); ++k) v.push_back(sys.qd()[k]);
   const auto& distal = s.system.data().distal;
   for (Eigen::Index i = 0; i < distal.cols(); ++i)
-    for (Eigen::Index a = 0; a < 3; ++a) add(distal(a, i));
-  add(s.T);
-  add(s.V);
-  add(s.E);
-  add(s.work_in);
-  add(s.dissipated);
-  for (Eigen::Index k = 0; k < sys.actuatorForces().size(); ++k) add(sys.actuatorForces()[k]);
-  row += '\n';
+    for (Eigen::Index a = 0; a < 3; ++a) v.push_back(distal(a, i));
+  for (double e : {s.T, s.V, s.E, s.work_in, s.dissipated}) v.push_back(e);
+  for (Eigen::Index k = 0; k < sys.actuatorForces().size(); ++k) v.push_back(sys.actuatorForces()[k]);
 }
+
+// ---- the progress line (docs/config.md, "The progress line") -----------------------------
+
+class ProgressLine {
+ public:
+  ProgressLine(bool enabled, double t_end) : enabled_(enabled), t_end_(t_end) {}
+  ProgressLine(const ProgressLine&) = delete;
+  ProgressLine& operator=(const ProgressLine&) = delete;
+  ~ProgressLine() { clear(); }
+
+  /// At an output sample: redraws the line if 0.1 s have passed since the last time.
+  void update(double t) {
+    if (!enabled_) return;
+    const auto now = Clock::now();
+    if (now - last_ < std::chrono::milliseconds(100)) return;
+    last_ = now;
+    const double wall = std::chrono::duration<double>(now - start_).count();
+    const double rate = wall > 0 ? t / wall : 0.0;
+    char eta[48] = "ETA -";
+    if (rate > 0) {
+      const double left = (t_end_ - t) / rate;
+      if (left < 1e9) {
+        const long long s = static_cast<long long>(left + 0.5);
+        std::snprintf(eta, sizeof eta, "ETA %lld:%02lld:%02lld", s / 3600, s / 60 % 60, s % 60);
+      } else {
+        std::snprintf(eta, sizeof eta, "ETA %.3g h", left / 3600);
+      }
+    }
+    char line[160];
+    const int len = std::snprintf(line, sizeof line, "exosim run: t = %.6g / %.6g s  %5.1f%%  %.3g s/s  %s",
+                                  t, t_end_, 100.0 * t / t_end_, rate, eta);
+    if (len <= 0) return;
+    std::size_t width = std::min<std::size_t>(static_cast<std::size_t>(len), sizeof line - 1);
+    // Never wider than the terminal: a wrapped line could not be redrawn with '\r'.
+    struct winsize ws {};
+    if (::ioctl(2, TIOCGWINSZ, &ws) == 0 && ws.ws_col > 1) width = std::min<std::size_t>(width, ws.ws_col - 1u);
+    std::string text = "\r";
+    text.append(line, width);
+    // Blank out the rest of a longer previous line.
+    if (text.size() - 1 < shown_) text.append(shown_ - (text.size() - 1), ' ');
+    shown_ = text.size() - 1;
+    std::fwrite(text.data(), 1, text.size(), stderr);
+    std::fflush(stderr);
+  }
+
+  /// Erases the line (before any message, and at the end), leaving the cursor at column 0.
+  void clear() {
+    if (!enabled_ || shown_ == 0) return;
+    const std::string text = "\r" + std::string(shown_, ' ') + "\r";
+    std::fwrite(text.data(), 1, text.size(), stderr);
+    std::fflush(stderr);
+    shown_ = 0;
+  }
+
+ private:
+  using Clock = std::chrono::steady_clock;
+  bool enabled_;
+  double t_end_;
+  Clock::time_point start_ = Clock::now(), last_ = start_;
+  std::size_t shown_ = 0;  ///< the length of the line on screen (0: none)
+};
 
 // ---- the summary -----------------------------------------------------------------------
 
@@ -180,6 +242,8 @@ struct RunArgs {
   ConfigArgs config;
   std::string output = "-";
   std::string summary;
+  std::string format;  ///< "" : from the output's extension
+  bool quiet = false;
 };
 
 exodyn::SimulationOptions optionsOf(const SimulationSettings& s) {
@@ -236,13 +300,22 @@ int runRun(const RunArgs& args) {
     return kExitUsage;
   }
 
+  std::optional<OutputFormat> format =
+      args.format.empty() ? formatFromPath(args.output, &error) : formatFromName(args.format);
+  if (!format) {
+    std::cerr << "exosim: " << error << '\n';
+    return kExitUsage;
+  }
+  const bool to_terminal = (args.output == "-" || args.summary == "-") && ::isatty(1);
+  ProgressLine progress(!args.quiet && ::isatty(2) && !to_terminal, cfg.simulation.t_end);
+
   SignalGuard signals;
-  OutputFile csv, summary;
-  if (!csv.open(args.output, &error)) {
+  OutputFile out, summary;
+  if (!out.open(args.output, &error)) {
     std::cerr << "exosim: " << error << '\n';
     return kExitIo;
   }
-  rememberTemp(0, csv.tempPath());
+  rememberTemp(0, out.tempPath());
   if (!args.summary.empty()) {
     if (!summary.open(args.summary, &error)) {
       std::cerr << "exosim: " << error << '\n';
@@ -251,29 +324,40 @@ int runRun(const RunArgs& args) {
     rememberTemp(1, summary.tempPath());
   }
 
-  exodyn::Simulator sim(cfg.model, cfg.inputs, optionsOf(cfg.simulation));
-  const std::vector<std::string> cols = csvColumns(cfg, sim.system());
-  std::string row;
-  for (std::size_t k = 0; k < cols.size(); ++k) row += (k ? "," : "") + cols[k];
-  row += '\n';
-  csv.write(row);
+  exodyn::SimulationOptions sim_options = optionsOf(cfg.simulation);
+  sim_options.stop_flag = &g_signal;
+  exodyn::Simulator sim(cfg.model, cfg.inputs, sim_options);
+  const std::unique_ptr<TrajectoryWriter> writer =
+      makeTrajectoryWriter(*format, trajectoryColumns(cfg, sim.system()));
+  std::string text;
+  writer->begin(text);
+  out.write(text);
+  text.clear();
 
-  long rows = 0;
+  std::vector<double> values;
   bool have_last = false;
   double last_t = 0.0;
   const exodyn::SimulationResult res = sim.run(cfg.q, cfg.qd, [&](const exodyn::SimulationSample& s) {
-    if (g_signal != 0 || csv.failed()) return false;
+    if (g_signal != 0 || out.failed()) return false;
     if (have_last && !(s.t > last_t)) return true;  // a failure at an output time: no repeat
-    formatRow(s, row);
-    if (!csv.write(row)) return false;
-    ++rows;
+    sampleValues(s, values);
+    writer->row(values.data(), text);
+    const bool written = out.write(text);
+    text.clear();
+    if (!written) return false;
     have_last = true;
     last_t = s.t;
+    progress.update(s.t);
     return g_signal == 0;
   });
+  progress.clear();
+  const long rows = writer->rows();
+  writer->end(text);
+  out.write(text);
+  std::string().swap(text);
 
-  if (csv.failed()) {  // e.g. a full disk: no partial file is left
-    csv.commit(&error);
+  if (out.failed()) {  // e.g. a full disk: no partial file is left
+    out.commit(&error);
     summary.abandon();
     std::cerr << "exosim: " << error << '\n';
     return kExitIo;
@@ -285,7 +369,7 @@ int runRun(const RunArgs& args) {
                        shortestDecimal(res.t_final) + " s";
   if (!args.summary.empty()) summary.write(summaryJson(reported, rows));
 
-  if (!csv.commit(&error)) {
+  if (!out.commit(&error)) {
     summary.abandon();
     std::cerr << "exosim: " << error << '\n';
     return kExitIo;
@@ -294,11 +378,14 @@ int runRun(const RunArgs& args) {
     std::cerr << "exosim: " << error << '\n';
     return kExitIo;
   }
-  const std::string where = csv.isStdout() ? std::string("standard output") : "'" + csv.path() + "'";
+  // The notes after a message say what was kept; --quiet leaves them out.
+  const std::string where = out.isStdout() ? std::string("standard output") : "'" + out.path() + "'";
   switch (res.status) {
     case exodyn::SimulationStatus::Completed: return kExitOk;
     case exodyn::SimulationStatus::Stopped:
-      std::cerr << "exosim: " << reported.message << "; " << rows << " rows written to " << where << '\n';
+      std::cerr << "exosim: " << reported.message;
+      if (!args.quiet) std::cerr << "; " << rows << " rows written to " << where;
+      std::cerr << '\n';
       return 128 + (sig != 0 ? sig : SIGINT);
     case exodyn::SimulationStatus::Singular:
     case exodyn::SimulationStatus::Failed:
@@ -306,6 +393,7 @@ int runRun(const RunArgs& args) {
   }
   std::cerr << "exosim: simulation failed at t = " << shortestDecimal(res.t_final) << " s: " << res.message
             << '\n';
+  if (args.quiet) return kExitSimulation;
   if (rows > 0)
     std::cerr << "exosim: " << rows << " rows (up to t = " << shortestDecimal(last_t) << " s) written to "
               << where << '\n';
@@ -320,21 +408,36 @@ CommandAction addRunCommand(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand(
       "run",
       "Integrate the config's system from its initial state to simulation.t_end (SUNDIALS "
-      "CVODE) and write the trajectory as CSV");
+      "CVODE) and write the trajectory as CSV, JSON Lines or OpenSim .sto");
   auto args = std::make_shared<RunArgs>();
   addConfigArgs(*cmd, args->config, ConfigArgsOptions{true, true});
   cmd->add_option("-o,--output", args->output,
-                  "the CSV file to write (default: standard output, also '-'); written to a "
-                  "temporary file beside it and renamed into place at the end");
+                  "the trajectory file to write (default: standard output, also '-'); written to a "
+                  "temporary file beside it and renamed into place at the end")
+      ->type_name("FILE");
+  cmd->add_option("-f,--format", args->format,
+                  "csv, jsonl (JSON Lines) or sto (OpenSim); default: from the extension of -o "
+                  "(.csv; .jsonl, .ndjson; .sto, .mot), CSV for standard output or a name without one")
+      ->check(CLI::IsMember({"csv", "jsonl", "sto"}));
   cmd->add_option("--summary", args->summary,
                   "also write a JSON summary (status, CVODE statistics, energy balance, "
-                  "actuator work) to this file ('-': standard output)");
+                  "actuator work) to this file ('-': standard output)")
+      ->type_name("FILE");
+  cmd->add_flag("-q,--quiet", args->quiet,
+                "no progress line, and no notes after an error on what was written (the error "
+                "messages stay)");
   cmd->footer(
-      "CSV columns: t, phi_1..phi_n, psi_1..psi_n, l_1..l_n, dphi_1.., dpsi_1.., dl_1.., "
+      "Columns: t, phi_1..phi_n, psi_1..psi_n, l_1..l_n, dphi_1.., dpsi_1.., dl_1.., "
       "x_i,y_i,z_i of each link's distal end, T, V, E, W_in, D, then one column per actuator "
-      "(M_phi_i, M_psi_i, Fa_i, F_i); SI units, links numbered from 1 (docs/config.md).\n"
+      "(M_phi_i, M_psi_i, Fa_i, F_i); SI units (radians), links numbered from 1. CSV: a header "
+      "row, then a row per sample; JSON Lines: one object per sample with these names; .sto: "
+      "OpenSim's Storage header (version=1, nRows, nColumns, inDegrees=no, endheader), then "
+      "tab-separated with t named 'time' (docs/config.md).\n"
+      "The same config gives the same output byte for byte. A progress line (simulated time, "
+      "rate, ETA) is shown on stderr when it is a terminal, unless --quiet.\n"
       "On a solver failure or a coordinate singularity the rows up to it are kept and the exit "
-      "code is 3; SIGINT stops the run, keeps the rows and exits with 130.\n\n" +
+      "code is 3; SIGINT stops the run (within one solver step), keeps the rows and exits with "
+      "130 (SIGTERM: 143).\n\n" +
       std::string(kExitCodesHelp));
   return [cmd, args]() { return cmd->parsed() ? runRun(*args) : -1; };
 }

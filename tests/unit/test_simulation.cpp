@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <csignal>
 #include <random>
 #include <limits>
 
@@ -338,6 +339,24 @@ TEST_CASE("the step budget and impossible tolerances fail cleanly", "[simulation
     CHECK(r.status == SimulationStatus::Failed);
     CHECK(r.flag_name.rfind("CV_", 0) == 0);
     CHECK_THAT(r.message, Catch::Contains("CVODE failed at t = ") || Catch::Contains("max_steps"));
+  }
+  SECTION("a stop flag ends the run between output samples") {
+    SimulationOptions o;
+    o.t_end = 10.0;
+    o.dt_out = 5.0;  // samples at 0, 5, 10 only
+    volatile std::sig_atomic_t flag = 0;
+    o.stop_flag = &flag;
+    exodyn::Simulator sim(m, std::vector<exodyn::LinkInputs>(2), o);
+    int samples = 0;
+    const auto r = sim.run(s.q, s.qd, [&](const exodyn::SimulationSample&) {
+      ++samples;
+      flag = 1;  // as a signal handler would, right after the first sample
+      return true;
+    });
+    CHECK(r.status == SimulationStatus::Stopped);
+    CHECK(samples == 1);
+    CHECK(r.t_final < 5.0);
+    CHECK(r.stats.steps == 0);
   }
   SECTION("BDF handles k = 1e6") {
     SimulationOptions o;

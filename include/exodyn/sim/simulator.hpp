@@ -12,6 +12,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <csignal>
 #include <cmath>
 #include <cstdlib>
 #include <functional>
@@ -43,6 +44,10 @@ struct SimulationOptions {
   double cos_psi_margin = 1e-3;
   /// Stop when l_i falls below this fraction of l0_i.
   double length_margin = 0.01;
+  /// If set, checked before every internal step: non-zero stops the run (status Stopped)
+  /// between output samples. For a signal handler's flag (exosim's SIGINT); the samples
+  /// already emitted are the result.
+  const volatile std::sig_atomic_t* stop_flag = nullptr;
 };
 
 /// CVODE's counters at the end of a run (docs/simulation.md §5).
@@ -268,6 +273,10 @@ class Simulator {
     double t = opt_.t_start;
     long steps = 0;
     while (!stop && t < opt_.t_end) {
+      if (opt_.stop_flag && *opt_.stop_flag != 0) {
+        stop = true;
+        break;
+      }
       if (steps >= opt_.max_steps) {
         res.status = SimulationStatus::Failed;
         res.flag_name = "CV_TOO_MUCH_WORK";
