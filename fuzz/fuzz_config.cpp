@@ -5,7 +5,10 @@
 // loads, the evaluation of the equations and its JSON. Beyond the sanitizers' findings
 // (crash, leak, undefined behaviour), a broken promise of the loader aborts:
 //   * a config that does not load has at least one diagnostic (no silent failure);
-//   * a config that loads passes exodyn::validate and has a finite state of 3n entries.
+//   * a config that loads passes exodyn::validate and has a finite state of 3n entries;
+//   * its --print-config form (effectiveConfigYaml) loads again.
+// Leading lines `#set KEY.PATH=VALUE` (YAML comments) become `--set` overrides, so the
+// override parser is fuzzed with the same inputs.
 #include <cstddef>
 #include <cstdint>
 #include <cstdio>
@@ -16,6 +19,7 @@
 #include <exodyn/validate.hpp>
 
 #include "config.hpp"
+#include "config_args.hpp"
 #include "eval.hpp"
 
 namespace {
@@ -27,7 +31,14 @@ namespace {
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string text(reinterpret_cast<const char*>(data), size);
-  const exosim::LoadResult r = exosim::loadConfig(text, "fuzz.yaml");
+  exosim::LoadOptions options;
+  for (std::size_t at = 0; text.compare(at, 5, "#set ") == 0;) {
+    const std::size_t end = text.find('\n', at);
+    options.overrides.push_back(text.substr(at + 5, end == std::string::npos ? end : end - at - 5));
+    if (end == std::string::npos) break;
+    at = end + 1;
+  }
+  const exosim::LoadResult r = exosim::loadConfig(text, "fuzz.yaml", options);
   for (const std::string& line : r.diagnostics.lines())
     if (line.empty()) broken("an empty diagnostic");
   if (!r.ok()) {
@@ -40,6 +51,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   if (c.q.size() != nq || c.qd.size() != nq || c.Q.size() != nq) broken("state sizes != 3n");
   if (!c.q.allFinite() || !c.qd.allFinite() || !c.Q.allFinite()) broken("a non-finite state");
   if (!exodyn::validate(c.model).empty()) broken("a loaded model that exodyn::validate rejects");
+
+  if (!exosim::loadConfig(exosim::effectiveConfigYaml(c), "printed.yaml").ok())
+    broken("the --print-config form of a loaded config does not load");
 
   exosim::Diagnostics diag(c.source);
   const std::optional<exosim::EvalResult> e = exosim::evaluate(c, diag);

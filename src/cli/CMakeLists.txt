@@ -62,3 +62,17 @@ endif()
 
 include(GNUInstallDirs)
 install(TARGETS exosim RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+
+# exosim_fault: exosim with a fault-injection hook for the tests of exit code 1 (an
+# internal error): with EXOSIM_INJECT_FAULT set in the environment, the subcommand's action
+# throws, as a bug would. Built with the tests only; never installed.
+if(EXODYN_BUILD_TESTS)
+  get_target_property(exosim_sources exosim SOURCES)
+  get_target_property(exosim_libraries exosim LINK_LIBRARIES)
+  get_target_property(exosim_definitions exosim COMPILE_DEFINITIONS)
+  add_executable(exosim_fault ${exosim_sources})
+  target_link_libraries(exosim_fault PRIVATE ${exosim_libraries})
+  target_compile_definitions(exosim_fault PRIVATE ${exosim_definitions} EXOSIM_FAULT_INJECTION)
+  target_compile_options(exosim_fault PRIVATE ${EXOSIM_WARNINGS})
+  set_target_properties(exosim_fault PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+endif()

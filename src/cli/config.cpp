@@ -1,5 +1,6 @@
 #include "config.hpp"
 
+#include <cstdlib>
 #include <sys/stat.h>
 #include <yaml-cpp/eventhandler.h>
 #include <yaml-cpp/yaml.h>
@@ -24,11 +25,12 @@ namespace exosim {
 
 // ---------------------------------------------------------------------------------------
 // The key tables: the one place that lists the keys of every map of the config
-// (docs/config.md follows this order). Issue 4 adds `angles`.
+// (docs/config.md follows this order).
 
 const KeyTable& rootKeys() {
   static const KeyTable t = {
       {"schema_version", Need::Optional, "", "the version of the config format, 1"},
+      {"angles", Need::Optional, "", "the unit of the angle inputs: rad (the default) or deg"},
       {"gravity", Need::Optional, "[m/s^2]", "the gravity vector"},
       {"links", Need::Required, "", "the list of links"},
       {"simulation", Need::Optional, "", "the settings of exosim run"},
@@ -106,6 +108,7 @@ const KeyTable& tableKeys() {
       {"file", Need::Required, "", "the CSV file of (time [s], value) rows"},
       {"interpolation", Need::Optional, "", "linear or cubic"},
       {"periodic", Need::Optional, "", "whether the table repeats with its time span as period"},
+      {"scale", Need::Optional, "", "a factor applied to the file's values"},
   };
   return t;
 }
@@ -209,15 +212,29 @@ struct SignalUse {
   const char* unit;  ///< of its values: "[N m]", "[N]", "[rad]", "[m]"
   bool allow_pd;     ///< a torque: a PD motor may produce it
   exodyn::Table::Interpolation interpolation;  ///< a table's default
+  bool angle;        ///< its values are angles (a PD reference): in degrees under `angles: deg`
 };
-const SignalUse kTorqueUse{"[N m]", true, exodyn::Table::Interpolation::Linear};
-const SignalUse kAxialUse{"[N]", false, exodyn::Table::Interpolation::Linear};
-const SignalUse kReferenceUse{"[rad]", false, exodyn::Table::Interpolation::Linear};
-const SignalUse kDeltaUse{"[m]", false, exodyn::Table::Interpolation::Cubic};
+const SignalUse kTorqueUse{"[N m]", true, exodyn::Table::Interpolation::Linear, false};
+const SignalUse kAxialUse{"[N]", false, exodyn::Table::Interpolation::Linear, false};
+const SignalUse kReferenceUse{"[rad]", false, exodyn::Table::Interpolation::Linear, true};
+const SignalUse kDeltaUse{"[m]", false, exodyn::Table::Interpolation::Cubic, false};
 
-std::string signalForms(const SignalUse& use) {
-  return std::string("a number ") + use.unit + " or a map {sine: {...}}, {table: {...}}" +
-         (use.allow_pd ? " or {pd: {...}}" : "");
+/// One degree in radians: the factor of `angles: deg` (docs/config.md, "Angles in degrees").
+constexpr double kDegree = 3.14159265358979323846 / 180.0;
+
+/// A unit as shown in messages: under `angles: deg` an angle's "[rad]" or "[rad/s]" is
+/// "[deg]" or "[deg/s]" (only for the keys that `angles` applies to).
+std::string angleUnit(const char* unit, bool degrees) {
+  std::string u = unit;
+  if (!degrees) return u;
+  const std::size_t p = u.find("rad");
+  if (p != std::string::npos) u.replace(p, 3, "deg");
+  return u;
+}
+
+std::string signalForms(const SignalUse& use, bool degrees) {
+  return "a number " + angleUnit(use.unit, degrees && use.angle) +
+         " or a map {sine: {...}}, {table: {...}}" + (use.allow_pd ? " or {pd: {...}}" : "");
 }
 
 /// A derived number in a message, to 6 significant digits (not as written in the file).
@@ -231,6 +248,15 @@ std::string rounded(double v) {
 constexpr long long kMaxTableFileSize = 256LL << 20;
 
 bool isAbsolutePath(const std::string& p) { return !p.empty() && p[0] == '/'; }
+
+/// `p` made absolute (symbolic links resolved), for --print-config; as given if that fails.
+std::string absolutePath(const std::string& p) {
+  char* real = ::realpath(p.c_str(), nullptr);
+  if (!real) return p;
+  std::string out = real;
+  std::free(real);
+  return out;
+}
 
 /// The directory part of a file name ("" for a bare name).
 std::string directoryOf(const std::string& path) {
@@ -340,6 +366,7 @@ class Loader {
                    "a map of top-level keys (schema_version, gravity, links, simulation)", {1, 1});
     if (!root.ok()) return;
     if (root.has("schema_version")) readSchemaVersion(root);
+    if (root.has("angles")) readAngles(root);  // before the links, whose angles it scales
     if (root.has("gravity")) readGravity(root);
     if (root.has("links")) readLinks(root.value("links"), root.path("links"), root.valueMark("links"));
     if (root.has("simulation")) readSimulation(root);
@@ -363,6 +390,17 @@ class Loader {
     }
     cfg_.schema_version = static_cast<int>(*v);
   }
+
+  /// `angles: rad|deg` (docs/config.md, "Angles in degrees").
+  void readAngles(const MapReader& root) {
+    const auto c = readChoice(ctx_, root.value("angles"), root.path("angles"),
+                              root.valueMark("angles"), {"rad", "deg"});
+    if (c && *c == "deg") {
+      angle_scale_ = kDegree;
+      cfg_.angles_in_degrees = true;
+    }
+  }
+  bool degrees() const { return cfg_.angles_in_degrees; }
 
   void readGravity(const MapReader& root) {
     const YAML::Node& g = root.value("gravity");
@@ -460,19 +498,6 @@ class Loader {
     }
   }
 
-  /// A finite number, or an error; for the state and the forces, which exodyn::validate
-  /// does not see.
-  std::optional<double> readFinite(const MapReader& m, const std::string& key) {
-    const auto v = readNumber(ctx_, m, key);
-    if (!v) return std::nullopt;
-    if (!std::isfinite(*v)) {
-      ctx_.diag.error(m.valueMark(key), m.path(key),
-                      "must be a finite number, found " + m.value(key).Scalar());
-      return std::nullopt;
-    }
-    return v;
-  }
-
   void readInitial(const MapReader& link, StagedLink& s) {
     MapReader m(ctx_, link.value("initial"), link.path("initial"), initialKeys(),
                 "a map of initial values (phi, psi, length, phi_rate, psi_rate, length_rate)",
@@ -491,7 +516,8 @@ class Loader {
                               "its initial length rate is delta'(0); remove initial.length_rate");
         continue;
       }
-      const auto v = readFinite(m, key);
+      const std::string unit = angleUnit(m.spec(key).unit, kIsAngle[j] && degrees());
+      const auto v = readFiniteAt(m.value(key), m.path(key), m.valueMark(key), unit.c_str());
       if (!v) continue;
       if (j == kLength && !(*v > 0)) {
         ctx_.diag.error(m.valueMark(key), m.path(key),
@@ -601,19 +627,21 @@ class Loader {
       if (isPlainScalar(node)) {
         double v = 0;
         if (parseNumber(node.Scalar(), &v) != NumberParse::NotANumber) {
-          const auto c = readFiniteAt(node, path, mark, use.unit);
+          const std::string unit = angleUnit(use.unit, use.angle && degrees());
+          const auto c = readFiniteAt(node, path, mark, unit.c_str());
           if (!c) return std::nullopt;
-          return exodyn::Torque::open(exodyn::Signal::constant(*c));
+          return exodyn::Torque::open(exodyn::Signal::constant(use.angle ? *c * angle_scale_ : *c));
         }
       }
-      ctx_.diag.error(mark, path, "expected " + signalForms(use) + ", found " + describe(node));
+      ctx_.diag.error(mark, path,
+                      "expected " + signalForms(use, degrees()) + ", found " + describe(node));
       return std::nullopt;
     }
     if (node.size() == 0) {
-      ctx_.diag.error(mark, path, "expected " + signalForms(use) + ", found an empty map");
+      ctx_.diag.error(mark, path, "expected " + signalForms(use, degrees()) + ", found an empty map");
       return std::nullopt;
     }
-    MapReader m(ctx_, node, path, signalKindKeys(), signalForms(use), mark);
+    MapReader m(ctx_, node, path, signalKindKeys(), signalForms(use, degrees()), mark);
     if (!m.ok()) return std::nullopt;
     std::vector<std::string> kinds;
     for (auto it = node.begin(); it != node.end(); ++it) {
@@ -643,7 +671,7 @@ class Loader {
     // pd
     if (!use.allow_pd) {
       ctx_.diag.error(m.keyMark("pd"), path.key("pd"),
-                      &use == &kReferenceUse
+                      use.angle
                           ? "a PD motor's reference is a number, sine or table, not another PD motor"
                           : "a PD motor drives an angle: only the torques force.phi and force.psi "
                             "can be one; this signal is a number, sine or table");
@@ -685,12 +713,15 @@ class Loader {
     bool ok = m.has("amplitude") && m.has("omega");
     double v[4] = {0.0, 0.0, 0.0, 0.0};
     const char* const keys[4] = {"offset", "amplitude", "omega", "phase"};
+    // Under `angles: deg` the phase is in degrees, and so are the offset and amplitude of a
+    // PD reference; omega stays in rad/s (docs/config.md, "Angles in degrees").
+    const bool angle[4] = {use.angle, use.angle, false, true};
     for (int k = 0; k < 4; ++k) {
       if (!m.has(keys[k])) continue;
-      const char* unit = k < 2 ? use.unit : m.spec(keys[k]).unit;
-      const auto x = readFiniteKey(m, keys[k], unit);
+      const std::string unit = angleUnit(k < 2 ? use.unit : m.spec(keys[k]).unit, angle[k] && degrees());
+      const auto x = readFiniteKey(m, keys[k], unit.c_str());
       if (x)
-        v[k] = *x;
+        v[k] = angle[k] ? *x * angle_scale_ : *x;
       else
         ok = false;
     }
@@ -720,6 +751,23 @@ class Loader {
       else
         ok = false;
     }
+    double scale = 1.0;
+    if (m.has("scale")) {
+      const auto x = readFiniteKey(m, "scale", "");
+      if (!x) {
+        ok = false;
+      } else if (*x == 0) {
+        ctx_.diag.error(m.valueMark("scale"), m.path("scale"),
+                        "must not be 0 (a signal that is 0 is the number 0), found " +
+                            m.value("scale").Scalar());
+        ok = false;
+      } else {
+        scale = *x;
+      }
+    }
+    // One product, so that --print-config's `scale` (this factor, under angles: rad)
+    // gives back the same values bit for bit.
+    if (use.angle) scale *= angle_scale_;
     if (!m.has("file")) return std::nullopt;
     const auto name = readText(ctx_, m.value("file"), m.path("file"), m.valueMark("file"),
                                "a file name (a CSV file of time, value rows)");
@@ -757,6 +805,20 @@ class Loader {
     for (const CsvError& e : errors)
       ctx_.diag.errorIn(path, e.mark, m.valueMark("file"), m.path("file"), e.message);
     if (!table || !ok) return std::nullopt;
+    if (scale != 1.0) {
+      std::vector<double> values = table->values();
+      for (double& x : values) x *= scale;
+      for (double x : values)
+        if (!std::isfinite(x)) {
+          ctx_.diag.error(m.valueMark("scale"), m.path("scale"),
+                          "scale " + m.value("scale").Scalar() + " makes a value of '" + path +
+                              "' overflow");
+          return std::nullopt;
+        }
+      table = std::make_shared<const exodyn::Table>(table->times(), std::move(values),
+                                                    table->interpolation(), table->periodic());
+    }
+    cfg_.tables[kind.path().str()] = TableSource{absolutePath(path), scale};
     return exodyn::Signal::fromTable(std::move(table));
   }
 
@@ -1033,12 +1095,230 @@ class Loader {
   Eigen::Vector3d gravity_{0.0, 0.0, -9.81};
   std::string gravity_text_[3];
   bool gravity_placeholder_ = false;
-  double angle_scale_ = 1.0;  ///< issue 4: `angles: deg` makes it pi/180
+  double angle_scale_ = 1.0;  ///< `angles: deg` makes it pi/180 (docs/config.md, "Angles in degrees")
   std::string base_dir_;      ///< relative table files are read from here
   bool atol_given_as_list_ = false, atol_list_bad_ = false;
   std::size_t atol_count_ = 0;
   SourceMark atol_mark_;
 };
+
+// ---- --set overrides (docs/config.md, "Overrides (--set)") ------------------------------
+
+/// One `--set KEY.PATH=VALUE`, once parsed and applied to the tree.
+struct Override {
+  int origin = 0;            ///< its 1-based position among the --set options
+  KeyPath path;              ///< what it sets
+  int value_column = 0;      ///< the 0-based offset of VALUE in the argument
+  std::vector<KeyPath> created;  ///< the maps and keys it added to the tree
+  /// The mark of the key in the file whose value it replaced (unknown if none): messages
+  /// about a null value point at its key, which is then this one.
+  SourceMark replaced_key;
+};
+
+/// The position of the '=' that ends the key path ('=' inside ["..."] is part of a key).
+std::size_t overrideEquals(const std::string& arg) {
+  bool quoted = false;
+  for (std::size_t i = 0; i < arg.size(); ++i) {
+    const char c = arg[i];
+    if (quoted) {
+      if (c == '\\') ++i;
+      else if (c == '"') quoted = false;
+    } else if (c == '"') {
+      quoted = true;
+    } else if (c == '=') {
+      return i;
+    }
+  }
+  return std::string::npos;
+}
+
+bool startsWith(const KeyPath& path, const KeyPath& prefix) {
+  const auto& a = path.segments();
+  const auto& b = prefix.segments();
+  return a.size() >= b.size() && std::equal(b.begin(), b.end(), a.begin());
+}
+
+/// "the config has 3 links (indexes 0..2)" and the like, for an index past the end.
+std::string itemsPhrase(const KeyPath& seq, std::size_t size) {
+  const bool links = seq == KeyPath().key("links");
+  const std::string what = links ? (size == 1 ? " link" : " links") : (size == 1 ? " item" : " items");
+  std::string out = (links ? "the config has " : seq.str() + " has ");
+  if (size == 0) return out + (links ? "no links" : "no items");
+  return out + std::to_string(size) + what + " (indexes 0.." + std::to_string(size - 1) + ")";
+}
+
+/// Sets `path` of `root` to `value`. A missing map key is added (a null on the way becomes
+/// a map); a sequence is never extended. False, with the failing path and a message, if
+/// the path does not fit the tree.
+bool setPath(YAML::Node root, const KeyPath& path, const YAML::Node& value, Override& o,
+             KeyPath* where, std::string* error) {
+  YAML::Node cur = root;
+  KeyPath at;
+  const auto& segs = path.segments();
+  for (std::size_t k = 0; k < segs.size(); ++k) {
+    const KeyPath::Segment& seg = segs[k];
+    const bool last = k + 1 == segs.size();
+    if (seg.is_index) {
+      if (!cur.IsSequence()) {
+        *where = at;
+        *error = "expected a sequence (to set its item [" + std::to_string(seg.index) +
+                 "]), found " + describe(cur);
+        return false;
+      }
+      if (seg.index >= cur.size()) {
+        *where = at.index(seg.index);
+        *error = itemsPhrase(at, cur.size()) + "; --set changes items, it does not add them";
+        return false;
+      }
+      YAML::Node next = cur[seg.index];
+      at = at.index(seg.index);
+      if (last) {
+        next = value;  // Node assignment: replaces the item in the tree
+        return true;
+      }
+      cur.reset(next);
+      continue;
+    }
+    if (cur.IsNull() && !at.isRoot()) {
+      cur = YAML::Node(YAML::NodeType::Map);  // replaces the null in the tree
+      o.created.push_back(at);
+    }
+    if (!cur.IsMap()) {
+      *where = at;
+      *error = "expected a map (to set its key '" + seg.key + "'), found " + describe(cur);
+      return false;
+    }
+    at = at.key(seg.key);
+    YAML::Node found;
+    bool has = false;
+    for (auto it = cur.begin(); it != cur.end(); ++it) {
+      const YAML::Node key = it->first;
+      if (key.IsScalar() && key.Scalar() == seg.key) {
+        found.reset(it->second);
+        has = true;
+        break;
+      }
+    }
+    if (!has) {
+      cur[seg.key] = last ? value : YAML::Node(YAML::NodeType::Map);
+      o.created.push_back(at);
+      if (last) return true;
+      found.reset(cur[seg.key]);
+    } else if (last) {
+      for (auto it = cur.begin(); it != cur.end(); ++it)
+        if (it->first.IsScalar() && it->first.Scalar() == seg.key) {
+          o.replaced_key = markOf(it->first);
+          break;
+        }
+      found = value;  // Node assignment: replaces the value in the tree
+      return true;
+    }
+    cur.reset(found);
+  }
+  return true;
+}
+
+/// Parses each --set and applies it to `doc` in order (if `doc` is a map; else only checks
+/// them); reports malformed ones into `diag` (located in the argument: `<--set k>:1:COL`).
+std::vector<Override> applyOverrides(YAML::Node doc, const std::vector<std::string>& args,
+                                     Diagnostics& diag) {
+  const bool apply = doc.IsMap();
+  std::vector<Override> out;
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    const std::string& arg = args[i];
+    const int origin = static_cast<int>(i) + 1;
+    auto at = [&](int column) { return SourceMark{1, column, origin}; };
+    const std::size_t eq = overrideEquals(arg);
+    if (eq == std::string::npos) {
+      diag.error(at(1), "", "expected KEY.PATH=VALUE such as links[0].mass=2.5, found '" + arg +
+                                "' (no '=')");
+      continue;
+    }
+    std::string why;
+    const std::optional<KeyPath> path = KeyPath::parse(arg.substr(0, eq), &why);
+    if (!path) {
+      diag.error(at(1), "", "bad key path: " + why);
+      continue;
+    }
+    if (path->isRoot()) {
+      diag.error(at(1), "", "bad key path: --set changes a value below the root, such as links[0].mass");
+      continue;
+    }
+    const std::string text = arg.substr(eq + 1);
+    const int col0 = static_cast<int>(eq) + 1;
+    YAML::Node value;
+    try {
+      bool stuck = false;
+      const std::vector<YAML::Mark> starts = documentStarts(text, &stuck);
+      if (stuck || starts.size() > 1) {
+        diag.error(at(col0 + 1), *path,
+                   "the value is not one YAML value (quote it: --set 'key=\"a, b\"')");
+        continue;
+      }
+      value = YAML::Load(text);
+    } catch (const YAML::Exception& e) {
+      const SourceMark m = markOf(e.mark);
+      diag.error(at(col0 + (m.line == 1 ? m.column : 1)), *path,
+                 "the value is not valid YAML: " + e.msg);
+      continue;
+    }
+    Override o;
+    o.origin = origin;
+    o.path = *path;
+    o.value_column = col0;
+    KeyPath where;
+    if (!apply) continue;
+    if (!setPath(doc, *path, value, o, &where, &why)) {
+      diag.error(at(1), where, why);
+      continue;
+    }
+    out.push_back(o);
+  }
+  return out;
+}
+
+/// The --set (latest first) whose value holds `path`, or nullptr.
+const Override* overrideOf(const std::vector<Override>& overrides, const KeyPath& path) {
+  for (auto it = overrides.rbegin(); it != overrides.rend(); ++it) {
+    if (startsWith(path, it->path)) return &*it;
+    for (const KeyPath& c : it->created)
+      if (startsWith(path, c)) return &*it;
+  }
+  return nullptr;
+}
+
+/// A mark of a node parsed from a --set value (a position in VALUE, or unknown for a key
+/// the override added) as a position in the argument.
+SourceMark relocated(const Override& o, SourceMark m) {
+  if (!m.known()) return {1, 1, o.origin};
+  if (o.replaced_key.known() && m.line == o.replaced_key.line && m.column == o.replaced_key.column)
+    return {1, o.value_column + 1, o.origin};
+  return {m.line, m.line == 1 ? m.column + o.value_column : m.column, o.origin};
+}
+
+/// Points every message and mark about a value that came from a --set at that --set.
+void relocateOverrides(const std::vector<Override>& overrides, Diagnostics& diag, SourceMarks& marks) {
+  if (overrides.empty()) return;
+  for (Diagnostic& d : diag.items()) {
+    if (d.mark.origin > 0 || d.path.empty()) continue;
+    const std::optional<KeyPath> p = KeyPath::parse(d.path);
+    if (!p) continue;
+    const Override* o = overrideOf(overrides, *p);
+    if (!o) continue;
+    if (d.file.empty())
+      d.mark = relocated(*o, d.mark);
+    else
+      d.anchor = relocated(*o, d.anchor);  // a table file named by a --set value
+  }
+  for (auto& [key, mark] : marks.all()) {
+    const std::optional<KeyPath> p = KeyPath::parse(key);
+    if (!p) continue;
+    if (const Override* o = overrideOf(overrides, *p)) mark = relocated(*o, mark);
+  }
+  for (const Override& o : overrides)
+    for (const KeyPath& c : o.created)
+      if (!marks.contains(c)) marks.set(c, {1, 1, o.origin});
+}
 
 }  // namespace
 
@@ -1073,7 +1353,10 @@ LoadResult loadConfig(const std::string& text, const std::string& source, const 
   }
   const std::string base_dir =
       !options.base_dir.empty() ? options.base_dir : directoryOf(source == "<stdin>" ? "" : source);
+  std::vector<Override> overrides;
+  if (!options.overrides.empty()) overrides = applyOverrides(doc, options.overrides, res.diagnostics);
   Loader(ctx, cfg, base_dir).run(doc);
+  relocateOverrides(overrides, res.diagnostics, cfg.marks);
   if (res.diagnostics.empty()) res.config = std::move(cfg);
   return res;
 }

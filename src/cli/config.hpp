@@ -4,6 +4,7 @@
 
 #include <Eigen/Core>
 
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -38,6 +39,13 @@ struct SimulationSettings {
   double length_margin = 0.01;
 };
 
+/// Where a `table` signal's values came from (for `--print-config`, which names the file).
+struct TableSource {
+  std::string file;    ///< the file as exosim opened it, made absolute
+  double scale = 1.0;  ///< the factor applied to its values (`scale` times pi/180 for a
+                       ///< PD reference under `angles: deg`)
+};
+
 /// A loaded, checked config: exodyn::validate(model) passes and the state is finite.
 struct Config {
   std::string source;  ///< the file name as given (messages start with it)
@@ -53,7 +61,11 @@ struct Config {
   /// delta(t). Q holds their values at t = 0 (for a PD motor, at the initial state).
   std::vector<exodyn::LinkInputs> inputs;
   SimulationSettings simulation;
-  SourceMarks marks;  ///< where each key path came from
+  /// The table signals, by the key path of the signal (`links[0].force.phi`,
+  /// `links[1].force.psi.pd.reference`, `links[2].length.delta`).
+  std::map<std::string, TableSource> tables;
+  bool angles_in_degrees = false;  ///< `angles: deg` (every angle above is in rad anyway)
+  SourceMarks marks;  ///< where each key path came from (a --set value: its origin)
 
   int nlinks() const { return model.nlinks(); }
   /// "phi_1", ..., "psi_1", ..., "l_1", ... (links numbered from 1, block order).

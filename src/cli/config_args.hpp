@@ -1,7 +1,7 @@
 // exosim — the arguments every config-reading subcommand shares (docs/config.md,
-// "Command line"): the CONFIG positional, `--set key.path=value` overrides and, where the
-// command offers it, `--print-config`. One place, so that `eval`, `run`, `validate` and
-// `equations` read a config exactly the same way.
+// "Overrides (--set)", "--print-config"): the CONFIG positional, `--set key.path=value`
+// overrides and, where the command offers it, `--print-config`. One place, so that `eval`,
+// `run`, `validate` and `equations` read a config exactly the same way.
 #pragma once
 
 #include <CLI/CLI.hpp>

@@ -31,8 +31,12 @@ std::string oneLine(const std::string& s) {
 }
 }  // namespace
 
+std::string overrideLabel(int origin) { return "<--set " + std::to_string(origin) + ">"; }
+
 std::string formatDiagnostic(const std::string& source_in, const Diagnostic& d_in) {
-  const std::string source = oneLine(d_in.file.empty() ? source_in : d_in.file);
+  const std::string source = oneLine(!d_in.file.empty()     ? d_in.file
+                                     : d_in.mark.origin > 0 ? overrideLabel(d_in.mark.origin)
+                                                            : source_in);
   const Diagnostic d{d_in.mark, oneLine(d_in.path), oneLine(d_in.message), d_in.file, d_in.anchor};
   std::string out = source;
   if (d.mark.known()) {
@@ -48,15 +52,17 @@ std::vector<Diagnostic> Diagnostics::sorted() const {
   auto key = [](const Diagnostic& d) {
     const SourceMark at = d.file.empty() ? d.mark : d.anchor;
     const SourceMark inner = d.file.empty() ? SourceMark{} : d.mark;
-    return std::make_tuple(!at.known(), at.line, at.column, !d.file.empty(), inner.line,
-                           inner.column);
+    // The config file's messages first, then those of each --set in order.
+    return std::make_tuple(at.origin, !at.known(), at.line, at.column, !d.file.empty(),
+                           inner.line, inner.column);
   };
   std::stable_sort(v.begin(), v.end(),
                    [&](const Diagnostic& a, const Diagnostic& b) { return key(a) < key(b); });
   std::vector<Diagnostic> out;
   for (const Diagnostic& d : v) {
     const bool repeat = std::any_of(out.begin(), out.end(), [&](const Diagnostic& o) {
-      return o.mark.line == d.mark.line && o.mark.column == d.mark.column && o.path == d.path &&
+      return o.mark.line == d.mark.line && o.mark.column == d.mark.column &&
+             o.mark.origin == d.mark.origin && o.path == d.path &&
              o.message == d.message && o.file == d.file;
     });
     if (!repeat) out.push_back(d);

@@ -17,8 +17,15 @@ namespace exosim {
 struct SourceMark {
   int line = 0;
   int column = 0;
+  /// 0: the config file; k > 0: the value of the k-th `--set` option, whose messages are
+  /// located as `<--set k>:1:COL` with COL a column of that argument (docs/config.md,
+  /// "Overrides (--set)").
+  int origin = 0;
   bool known() const { return line > 0; }
 };
+
+/// The name under which messages about the k-th `--set` option are located: "<--set k>".
+std::string overrideLabel(int origin);
 
 /// One message. `path` is a KeyPath::str() or empty (e.g. a syntax error).
 ///
@@ -59,6 +66,9 @@ class Diagnostics {
   bool empty() const { return items_.empty(); }
   std::size_t size() const { return items_.size(); }
   const std::string& source() const { return source_; }
+  /// The messages as collected, unsorted, for rewriting in place (the loader relocates
+  /// those about `--set` values).
+  std::vector<Diagnostic>& items() { return items_; }
 
   /// Sorted by line, then column (messages without a position last; a message about
   /// another file at its anchor, then by its own position); exact repeats dropped.
@@ -84,6 +94,9 @@ class SourceMarks {
   SourceMark find(const KeyPath& path) const;
   /// True if `path` itself was in the file.
   bool contains(const KeyPath& path) const { return marks_.count(path.str()) != 0; }
+  /// Every recorded mark with its key path (KeyPath::str()), for rewriting in place (the
+  /// marks of values that came from `--set`).
+  std::map<std::string, SourceMark>& all() { return marks_; }
 
  private:
   std::map<std::string, SourceMark> marks_;

@@ -16,6 +16,10 @@ int runEval(const ConfigArgs& args) {
   int rc = kExitOk;
   const std::optional<Config> cfg = loadConfigArgs(args, &rc);
   if (!cfg) return rc;
+  if (args.print_config) {
+    std::cout << effectiveConfigYaml(*cfg) << std::flush;
+    return std::cout ? kExitOk : (std::cerr << "exosim: cannot write to standard output\n", kExitIo);
+  }
   Diagnostics diag(cfg->source);
   const auto result = evaluate(*cfg, diag);
   if (!result) {
@@ -38,7 +42,7 @@ CommandAction addEvalCommand(CLI::App& app) {
       "Print the terms of the equations of motion M(q) qdd + h(q, qd) = Q at the config's "
       "initial state, as one JSON object on stdout");
   auto args = std::make_shared<ConfigArgs>();
-  addConfigArgs(*cmd, *args);
+  addConfigArgs(*cmd, *args, ConfigArgsOptions{true, true});
   cmd->footer(
       "Output: {\"n\", \"coordinates\", \"q\", \"qd\", \"M\", \"coriolis\", \"gravity\", "
       "\"elastic\", \"damping\", \"Q\", \"qdd\", \"kinetic_energy\", \"potential_energy\"};\n"

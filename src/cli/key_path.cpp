@@ -106,6 +106,7 @@ std::optional<KeyPath> KeyPath::parse(const std::string& text, std::string* erro
         while (i < n && std::isdigit(static_cast<unsigned char>(text[i]))) ++i;
         if (i == start || i >= n || text[i] != ']')
           return fail("expected a 0-based index like [1] in '" + text + "'");
+        if (i - start > 9) return fail("index [" + text.substr(start, i - start) + "] is too large");
         p = p.index(static_cast<std::size_t>(std::stoul(text.substr(start, i - start))));
         ++i;
       }

@@ -13,7 +13,7 @@ namespace exosim {
 /// a plain identifier ([A-Za-z_][A-Za-z0-9_]*) is written `["like this"]`.
 ///
 /// Used for every message (`file:line:col: links[1].mass: ...`), for the source marks of
-/// a loaded config, and (issue 4) by `--set key.path=value`, hence parse().
+/// a loaded config, and by `--set key.path=value`, hence parse().
 class KeyPath {
  public:
   struct Segment {

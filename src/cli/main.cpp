@@ -3,6 +3,8 @@
 #include <Eigen/Core>
 
 #include <algorithm>
+#include <cstdlib>
+#include <stdexcept>
 #include <iostream>
 #include <string>
 #include <vector>
@@ -77,6 +79,9 @@ int main(int argc, char** argv) {
     return app.exit(e) == 0 ? exosim::kExitOk : exosim::kExitUsage;
   }
   try {
+#ifdef EXOSIM_FAULT_INJECTION  // the test binary exosim_fault only (src/cli/CMakeLists.txt)
+    if (std::getenv("EXOSIM_INJECT_FAULT")) throw std::logic_error("fault injected by EXOSIM_INJECT_FAULT");
+#endif
     for (const auto& run : commands) {
       const int rc = run();
       if (rc >= 0) return rc;

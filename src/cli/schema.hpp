@@ -17,8 +17,8 @@ namespace exosim {
 enum class Need { Required, Optional };
 
 /// One key of a config map. `unit` is shown in messages ("expected a number [kg]");
-/// `help` names the key's meaning in messages about a missing key, and (issue 4) in the
-/// `template` and `validate` output.
+/// `help` names the key's meaning in messages about a missing key. docs/config.md documents
+/// every key of every table (checked by tests/cli/test_config_features.cpp).
 struct KeySpec {
   const char* name;
   Need need;

@@ -187,6 +187,22 @@ if(TARGET exodyn::sim)
   endif()
 endif()
 
+# Exit code 1: an internal error (an exception escaping a subcommand, i.e. a bug), through
+# the fault-injection build exosim_fault (src/cli/CMakeLists.txt).
+if(TARGET exosim_fault)
+  foreach(command IN ITEMS eval run validate)
+    if(command STREQUAL "run" AND NOT TARGET exodyn::sim)
+      continue()
+    endif()
+    add_test(NAME cli.usage.internal_error.${command}
+      COMMAND ${CMAKE_COMMAND} -DEXOSIM=$<TARGET_FILE:exosim_fault> -DEXPECT_EXIT=1
+              "-DEXPECT_STDERR=exosim: internal error: fault injected by EXOSIM_INJECT_FAULT"
+              -P ${RUN_EXOSIM} -- ${command} good/defaults.yaml
+      WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+    set_tests_properties(cli.usage.internal_error.${command} PROPERTIES ENVIRONMENT EXOSIM_INJECT_FAULT=1)
+  endforeach()
+endif()
+
 # The tests of each further part of exosim, one file each.
 foreach(part IN ITEMS validate equations template config_features output)
   include(${CMAKE_CURRENT_SOURCE_DIR}/${part}.cmake)

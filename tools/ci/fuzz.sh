@@ -30,7 +30,7 @@ jobs=${EXODYN_FUZZ_JOBS:-$(nproc 2>/dev/null || echo 2)}
 
 # name | required (1) or built only when its sources exist (0) | dictionary | seed files
 FUZZERS=(
-  "fuzz_config|1|fuzz/config.dict|examples/*.yaml tests/cli/good/*.yaml tests/cli/bad/*.yaml fuzz/seeds/config/*"
+  "fuzz_config|1|fuzz/config.dict|examples/*.yaml tests/cli/good/*.yaml tests/cli/bad/*.yaml tests/cli/features/*.yaml fuzz/seeds/config/*"
   "fuzz_table|0||fuzz/seeds/table/* tests/cli/tables/*.csv"
 )
 
