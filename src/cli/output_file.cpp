@@ -97,7 +97,7 @@ bool OutputFile::write(const char* data, std::size_t size) {
   return !failed_;
 }
 
-bool OutputFile::commit(std::string* error) {
+bool OutputFile::commit(std::string* error, bool replace) {
   if (!file_) {
     *error = describeError(EBADF);
     return false;
@@ -134,7 +134,17 @@ bool OutputFile::commit(std::string* error) {
     failed_ = true;
     errno_ = errno;
   }
-  if (!failed_ && std::rename(temp_.c_str(), target_.c_str()) != 0) {
+  bool placed = false;
+  if (!failed_ && !replace) {
+    if (::link(temp_.c_str(), target_.c_str()) == 0) {
+      ::unlink(temp_.c_str());
+      placed = true;
+    } else if (errno != EPERM && errno != ENOTSUP && errno != EOPNOTSUPP && errno != EXDEV) {
+      failed_ = true;  // EEXIST among them
+      errno_ = errno;
+    }
+  }
+  if (!failed_ && !placed && std::rename(temp_.c_str(), target_.c_str()) != 0) {
     failed_ = true;
     errno_ = errno;
   }

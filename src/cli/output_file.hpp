@@ -36,8 +36,11 @@ class OutputFile {
   bool failed() const { return failed_; }
 
   /// Completes the file (flush, fsync, rename into place; for stdout, flush). False, with
-  /// `error` set, on any failure; the temporary file is then removed.
-  bool commit(std::string* error);
+  /// `error` set, on any failure; the temporary file is then removed. With `replace` false,
+  /// an existing file is never replaced, even one created while this was written: the
+  /// temporary is hard-linked to NAME (which fails with "File exists") and then removed;
+  /// on a file system without hard links it falls back to the rename.
+  bool commit(std::string* error, bool replace = true);
   /// Removes the temporary file (if any) and forgets the output.
   void abandon();
 

@@ -120,7 +120,8 @@ int runTemplate(const TemplateArgs& args) {
   }
   OutputFile out;
   std::string error;
-  if (!out.open(args.output, &error) || (out.write(text), !out.commit(&error))) {
+  // Without --force, the commit refuses to replace a file that appeared meanwhile.
+  if (!out.open(args.output, &error) || (out.write(text), !out.commit(&error, args.force))) {
     std::cerr << "exosim: " << error << '\n';
     return kExitIo;
   }

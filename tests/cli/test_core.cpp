@@ -501,6 +501,41 @@ TEST_CASE("OutputFile: the target appears only on commit; abandon leaves nothing
   ::rmdir(dir.c_str());
 }
 
+TEST_CASE("OutputFile: a no-replace commit never replaces a file, even one that appeared meanwhile") {
+  char dir_template[] = "/tmp/exosim_core_test.XXXXXX";
+  REQUIRE(::mkdtemp(dir_template));
+  const std::string dir = dir_template, path = dir + "/new.yaml";
+  auto exists = [](const std::string& p) { return ::access(p.c_str(), F_OK) == 0; };
+  auto read = [](const std::string& p) {
+    std::ifstream in(p);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    return ss.str();
+  };
+  std::string error;
+  {
+    exosim::OutputFile f;  // no file yet: placed
+    REQUIRE(f.open(path, &error));
+    f.write("first\n");
+    const std::string temp = f.tempPath();
+    REQUIRE(f.commit(&error, false));
+    CHECK_FALSE(exists(temp));
+  }
+  CHECK(read(path) == "first\n");
+  {
+    exosim::OutputFile f;  // the file exists when committing: refused, nothing left
+    REQUIRE(f.open(path, &error));
+    f.write("second\n");
+    const std::string temp = f.tempPath();
+    CHECK_FALSE(f.commit(&error, false));
+    CHECK(error == "cannot write '" + path + "': File exists");
+    CHECK_FALSE(exists(temp));
+  }
+  CHECK(read(path) == "first\n");
+  std::remove(path.c_str());
+  ::rmdir(dir.c_str());
+}
+
 TEST_CASE("simulation: the output sample count must stay representable") {
   const auto e = errors("links:\n  - {mass: 1, inertia: 0.1, com_ratio: 0.5, rest_length: 1}\n"
                         "simulation: {t_end: 1e300, dt_out: 1e-300}\n");
