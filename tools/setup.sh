@@ -27,7 +27,10 @@ PACKAGES=(
   libsundials-dev   # time integration (exodyn::sim)
   libbenchmark-dev  # benchmarks (bench/)
   python3           # the tests' checkers (tests/cli), tools/oracle
-  python3-sympy     # the test that evaluates `exosim equations --format sympy`; tools/oracle
+  python3-sympy     # the tests of `exosim equations` (its SymPy output, the oracle); tools/oracle
+  python3-numpy     # tools/oracle
+  python3-yaml      # the tests that read configs from Python (equations, --print-config)
+  python3-matplotlib  # tools/plot.py and its test
 )
 
 installed() { [[ "$(dpkg-query -W -f='${db:Status-Status}' "$1" 2>/dev/null)" == installed ]]; }
