@@ -72,6 +72,12 @@ def on_pipe(args):
 
 
 def main():
+    try:  # a chroot without /dev/pts has no pseudo-terminals: nothing to test (ctest: skipped)
+        for fd in pty.openpty():
+            os.close(fd)
+    except OSError as e:
+        print("check_progress: skipped: no pseudo-terminal (%s)" % e)
+        sys.exit(77)
     os.makedirs(WORK, exist_ok=True)
     out = os.path.join(WORK, "out.csv")
 

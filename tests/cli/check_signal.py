@@ -16,6 +16,10 @@ progress line says when the run has written rows; then sends the signal and chec
 - stderr ends with "exosim: interrupted by SIG... at t = T s; N rows written to '...'"
   on a line of its own after the progress line was erased; no temporary file is left.
 
+Where no pseudo-terminal can be opened (a chroot without /dev/pts), stderr goes to a pipe
+instead: the signal is sent a second after the start (the first rows are written at once),
+and the message is checked as a line of its own without a progress line before it.
+
 Uses only the standard library (Debian's minimal python3).
 """
 import json
@@ -91,23 +95,42 @@ def main():
     for f in os.listdir(WORK):
         os.remove(os.path.join(WORK, f))
     out, summ = os.path.join(WORK, "out." + FMT), os.path.join(WORK, "summary.json")
-    master, slave = pty.openpty()
-    p = subprocess.Popen([EXOSIM, "run", CONFIG, "-o", out, "--summary", summ],
-                         stdin=subprocess.DEVNULL, stdout=subprocess.DEVNULL, stderr=slave)
-    os.close(slave)
     try:
-        seen = read_pty(master, until=b"exosim run: t = ")
-        if b"exosim run: t = " not in seen:
-            fail("no progress line within 30 s: %r" % seen[-200:])
-        if os.path.exists(out):
-            fail("%s exists before the run ended (it must appear only when complete)" % out)
-        p.send_signal(SIGNUM)
-        seen += read_pty(master)
-        rc = p.wait(timeout=30)
-    finally:
-        if p.poll() is None:
-            p.kill()
-        os.close(master)
+        master, slave = pty.openpty()
+    except OSError as e:
+        master = slave = None
+        print("check_signal %s %s: no pseudo-terminal (%s): stderr on a pipe" % (SIG, FMT, e))
+    cmd = [EXOSIM, "run", CONFIG, "-o", out, "--summary", summ]
+    if master is None:
+        p = subprocess.Popen(cmd, stdin=subprocess.DEVNULL, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
+        try:
+            time.sleep(1.0)
+            if p.poll() is not None:
+                fail("exosim ended before it was interrupted: %r" % p.stderr.read()[-300:])
+            if os.path.exists(out):
+                fail("%s exists before the run ended (it must appear only when complete)" % out)
+            p.send_signal(SIGNUM)
+            seen = p.stderr.read()
+            rc = p.wait(timeout=30)
+        finally:
+            if p.poll() is None:
+                p.kill()
+    else:
+        p = subprocess.Popen(cmd, stdin=subprocess.DEVNULL, stdout=subprocess.DEVNULL, stderr=slave)
+        os.close(slave)
+        try:
+            seen = read_pty(master, until=b"exosim run: t = ")
+            if b"exosim run: t = " not in seen:
+                fail("no progress line within 30 s: %r" % seen[-200:])
+            if os.path.exists(out):
+                fail("%s exists before the run ended (it must appear only when complete)" % out)
+            p.send_signal(SIGNUM)
+            seen += read_pty(master)
+            rc = p.wait(timeout=30)
+        finally:
+            if p.poll() is None:
+                p.kill()
+            os.close(master)
     if rc != 128 + SIGNUM:
         fail("exit %d, expected %d; stderr: %r" % (rc, 128 + SIGNUM, seen[-300:]))
     text = seen.decode(errors="replace")
@@ -115,12 +138,19 @@ def main():
     at = text.find(msg)
     if at < 0:
         fail("no %r on stderr: %r" % (msg, text[-300:]))
-    before = text[:at].split("\r")
-    if before[-1] != "" or before[-2].strip(" ") != "":
-        fail("the message does not start a line after the progress line was erased: %r" % text[at - 100:at])
-    line = text[at:]
-    if not line.endswith("\r\n") or "\r" in line[:-2] or "\n" in line[:-2]:
-        fail("the message is not one line of its own: %r" % line)
+    if master is None:  # a pipe: no progress line, plain newlines
+        if text[:at] != "":
+            fail("stderr before the message: %r" % text[:at])
+        line = text[at:]
+        if not line.endswith("\n") or "\n" in line[:-1] or "\r" in line:
+            fail("the message is not one line of its own: %r" % line)
+    else:
+        before = text[:at].split("\r")
+        if before[-1] != "" or before[-2].strip(" ") != "":
+            fail("the message does not start a line after the progress line was erased: %r" % text[at - 100:at])
+        line = text[at:]
+        if not line.endswith("\r\n") or "\r" in line[:-2] or "\n" in line[:-2]:
+            fail("the message is not one line of its own: %r" % line)
     if any(f.startswith(".") for f in os.listdir(WORK)):
         fail("temporary files left: %s" % os.listdir(WORK))
     times = rows_of(out)

@@ -92,3 +92,4 @@ add_test(NAME cli.run.progress
   COMMAND ${EXOSIM_TEST_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_progress.py $<TARGET_FILE:exosim>
           ${output_work}/progress
   WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+set_tests_properties(cli.run.progress PROPERTIES SKIP_RETURN_CODE 77)  # no pseudo-terminal

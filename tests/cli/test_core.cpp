@@ -454,7 +454,9 @@ TEST_CASE("tables are read relative to the config's directory") {
   CHECK(s.value(0.5) == 2.0);
   CHECK(r.config->Q[2] == 1.0);
   // From elsewhere, the same name is not found, and the error names the path tried.
-  exosim::LoadResult bad = exosim::loadConfig(text, "c.yaml", {"/nonexistent-dir"});
+  exosim::LoadOptions in_missing_dir;
+  in_missing_dir.base_dir = "/nonexistent-dir";
+  exosim::LoadResult bad = exosim::loadConfig(text, "c.yaml", in_missing_dir);
   REQUIRE_FALSE(bad.ok());
   CHECK(bad.diagnostics.lines()[0] ==
         "c.yaml:3:36: links[0].force.axial.table.file: cannot read '/nonexistent-dir/f.csv': No such file or directory");
