@@ -2,8 +2,10 @@
 #
 #   exosim_core  static library: config loading, diagnostics, eval, JSON writing
 #                (links exodyn::exodyn and yaml-cpp; include directory src/cli)
-#   exosim       the executable (CLI11), written to CMAKE_RUNTIME_OUTPUT_DIRECTORY; its
-#                `run` subcommand exists when the target exodyn::sim does (SUNDIALS)
+#   exosim_commands  the subcommands (object library); `run` exists when the target
+#                exodyn::sim does (SUNDIALS)
+#   exosim       the executable (main.cpp, CLI11), written to CMAKE_RUNTIME_OUTPUT_DIRECTORY
+#   exosim_fault the same with a fault-injection hook, for the tests (EXODYN_BUILD_TESTS)
 #
 # Expects the including project to define the target exodyn::exodyn.
 
@@ -42,19 +44,23 @@ target_link_libraries(exosim_core PUBLIC exodyn::exodyn CLI11::CLI11 PRIVATE ${E
 target_compile_features(exosim_core PUBLIC cxx_std_17)
 target_compile_options(exosim_core PRIVATE ${EXOSIM_WARNINGS})
 
-add_executable(exosim
-  main.cpp
+# The subcommands, compiled once for exosim and exosim_fault (below).
+add_library(exosim_commands OBJECT
   eval_command.cpp
   validate_command.cpp
   equations_command.cpp
   template_command.cpp
 )
-target_link_libraries(exosim PRIVATE exosim_core CLI11::CLI11)
+target_link_libraries(exosim_commands PUBLIC exosim_core CLI11::CLI11)
 if(TARGET exodyn::sim)
-  target_sources(exosim PRIVATE run_command.cpp)
-  target_link_libraries(exosim PRIVATE exodyn::sim)
-  target_compile_definitions(exosim PRIVATE EXOSIM_WITH_RUN)
+  target_sources(exosim_commands PRIVATE run_command.cpp)
+  target_link_libraries(exosim_commands PUBLIC exodyn::sim)
+  target_compile_definitions(exosim_commands PUBLIC EXOSIM_WITH_RUN)
 endif()
+target_compile_options(exosim_commands PRIVATE ${EXOSIM_WARNINGS})
+
+add_executable(exosim main.cpp)
+target_link_libraries(exosim PRIVATE exosim_commands)
 target_compile_options(exosim PRIVATE ${EXOSIM_WARNINGS})
 if(DEFINED yaml-cpp_VERSION)
   target_compile_definitions(exosim PRIVATE EXOSIM_YAML_CPP_VERSION="${yaml-cpp_VERSION}")
@@ -67,12 +73,9 @@ install(TARGETS exosim RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 # internal error): with EXOSIM_INJECT_FAULT set in the environment, the subcommand's action
 # throws, as a bug would. Built with the tests only; never installed.
 if(EXODYN_BUILD_TESTS)
-  get_target_property(exosim_sources exosim SOURCES)
-  get_target_property(exosim_libraries exosim LINK_LIBRARIES)
-  get_target_property(exosim_definitions exosim COMPILE_DEFINITIONS)
-  add_executable(exosim_fault ${exosim_sources})
-  target_link_libraries(exosim_fault PRIVATE ${exosim_libraries})
-  target_compile_definitions(exosim_fault PRIVATE ${exosim_definitions} EXOSIM_FAULT_INJECTION)
+  add_executable(exosim_fault main.cpp)
+  target_link_libraries(exosim_fault PRIVATE exosim_commands)
+  target_compile_definitions(exosim_fault PRIVATE EXOSIM_FAULT_INJECTION)
   target_compile_options(exosim_fault PRIVATE ${EXOSIM_WARNINGS})
   set_target_properties(exosim_fault PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 endif()
