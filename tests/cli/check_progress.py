@@ -27,9 +27,10 @@ import sys
 import time
 
 EXOSIM, WORK = sys.argv[1], sys.argv[2]
-T_END = 150  # about a second of wall time for run/long.yaml (so several progress lines)
-LONG = ["run/long.yaml", "--set", "simulation.t_end=%d" % T_END]
-SHORT = ["run/long.yaml", "--set", "simulation.t_end=20"]
+# The run with progress lines lasts about a second of wall time, so it shows several; its
+# t_end is calibrated from a short run (a sanitizer build is ten times slower or more).
+T_END = None
+SHORT = ["run/long.yaml", "--set", "simulation.t_end=2"]
 PROGRESS = re.compile(r"exosim run: t = ([0-9.e+-]+) / ([0-9.e+-]+) s +([0-9.]+)% +([0-9.e+-]+) s/s +"
                       r"ETA (\d+):(\d\d):(\d\d) *")
 
@@ -81,8 +82,17 @@ def main():
     os.makedirs(WORK, exist_ok=True)
     out = os.path.join(WORK, "out.csv")
 
+    global T_END
+    start = time.monotonic()
+    rc, err = on_pipe(["run", "run/long.yaml", "--set", "simulation.t_end=10", "-o", out])
+    if rc != 0:
+        fail("calibration", "exit %d, stderr %r" % (rc, err[:200]))
+    T_END = int(min(150, max(5, 10.0 / max(time.monotonic() - start, 1e-3))))
+    LONG = ["run/long.yaml", "--set", "simulation.t_end=%d" % T_END]
+
     # The progress line on a terminal.
     rc, text, wall = on_pty(["run"] + LONG + ["-o", out])
+    long_wall = wall
     if rc != 0:
         fail("tty", "exit %d: %r" % (rc, text))
     if not text.startswith("\r") or not text.endswith("\r"):
@@ -137,7 +147,7 @@ def main():
             rc, text = on_pipe(args)
         if rc != 3 or text != report[0] + "\n":
             fail("failure_quiet_" + runner, "exit %d, stderr %r, expected only %r" % (rc, text, report[0]))
-    print("check_progress: ok (%d progress lines)" % len(lines))
+    print("check_progress: ok (%d progress lines in a run to t_end = %d s of %.2f s)" % (len(lines), T_END, long_wall))
 
 
 if __name__ == "__main__":
