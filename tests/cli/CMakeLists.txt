@@ -219,6 +219,11 @@ target_link_libraries(exosim_core_tests PRIVATE exosim_core Catch2::Catch2)
 set_target_properties(exosim_core_tests PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 add_test(NAME cli.core COMMAND exosim_core_tests)
 
-# A hang (a parser loop) must fail, not block the suite.
+# A hang (a parser loop) must fail, not block the suite: 60 s each, 300 s in a sanitizer
+# build (tools/ci/sanitize.sh), which runs exosim ten to twenty times slower.
+set(exosim_cli_timeout 60)
+if(CMAKE_CXX_FLAGS MATCHES "-fsanitize=")
+  set(exosim_cli_timeout 300)
+endif()
 get_property(exosim_cli_tests DIRECTORY PROPERTY TESTS)
-set_tests_properties(${exosim_cli_tests} PROPERTIES TIMEOUT 60 LABELS cli)
+set_tests_properties(${exosim_cli_tests} PROPERTIES TIMEOUT ${exosim_cli_timeout} LABELS cli)
