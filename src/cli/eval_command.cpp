@@ -7,6 +7,7 @@
 #include "config_args.hpp"
 #include "eval.hpp"
 #include "exit_codes.hpp"
+#include "output_file.hpp"
 
 namespace exosim {
 
@@ -16,22 +17,14 @@ int runEval(const ConfigArgs& args) {
   int rc = kExitOk;
   const std::optional<Config> cfg = loadConfigArgs(args, &rc);
   if (!cfg) return rc;
-  if (args.print_config) {
-    std::cout << effectiveConfigYaml(*cfg) << std::flush;
-    return std::cout ? kExitOk : (std::cerr << "exosim: cannot write to standard output\n", kExitIo);
-  }
+  if (args.print_config) return writeStdout(effectiveConfigYaml(*cfg));
   Diagnostics diag(cfg->source);
   const auto result = evaluate(*cfg, diag);
   if (!result) {
     diag.print(std::cerr);
     return kExitUsage;
   }
-  std::cout << evalJson(*result) << std::flush;
-  if (!std::cout) {
-    std::cerr << "exosim: cannot write to standard output\n";
-    return kExitIo;
-  }
-  return kExitOk;
+  return writeStdout(evalJson(*result));
 }
 
 }  // namespace

@@ -1,10 +1,13 @@
 #include "output_file.hpp"
 
+#include "exit_codes.hpp"
+
 #include <fcntl.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
 #include <cerrno>
+#include <iostream>
 #include <cstdlib>
 #include <cstring>
 #include <vector>
@@ -163,6 +166,13 @@ void OutputFile::abandon() {
   file_ = nullptr;
   if (!temp_.empty()) ::unlink(temp_.c_str());
   temp_.clear();
+}
+
+int writeStdout(const std::string& text) {
+  std::cout << text << std::flush;
+  if (std::cout) return kExitOk;
+  std::cerr << "exosim: cannot write to standard output\n";
+  return kExitIo;
 }
 
 }  // namespace exosim

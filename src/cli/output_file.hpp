@@ -55,4 +55,8 @@ class OutputFile {
   int errno_ = 0;
 };
 
+/// Writes `text` to standard output and flushes it: kExitOk, or kExitIo after saying on
+/// stderr "exosim: cannot write to standard output" (a closed pipe, /dev/full).
+int writeStdout(const std::string& text);
+
 }  // namespace exosim

@@ -269,14 +269,7 @@ int runRun(const RunArgs& args) {
   if (!loaded) return load_rc;
   const Config& cfg = *loaded;
   const std::string& source = cfg.source;
-  if (args.config.print_config) {
-    std::cout << effectiveConfigYaml(cfg) << std::flush;
-    if (!std::cout) {
-      std::cerr << "exosim: cannot write to standard output\n";
-      return kExitIo;
-    }
-    return kExitOk;
-  }
+  if (args.config.print_config) return writeStdout(effectiveConfigYaml(cfg));
   std::string error;
   if (!cfg.simulation.has_t_end) {
     Diagnostics diag(source);

@@ -104,14 +104,7 @@ std::string templateText(int n) {
 
 int runTemplate(const TemplateArgs& args) {
   const std::string text = templateText(args.links);
-  if (args.output == "-") {
-    std::cout << text << std::flush;
-    if (!std::cout) {
-      std::cerr << "exosim: cannot write to standard output\n";
-      return kExitIo;
-    }
-    return kExitOk;
-  }
+  if (args.output == "-") return writeStdout(text);
   struct stat st {};
   if (!args.force && ::lstat(args.output.c_str(), &st) == 0) {
     std::cerr << "exosim: cannot write '" << args.output

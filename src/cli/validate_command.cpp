@@ -13,6 +13,7 @@
 #include "config_args.hpp"
 #include "eval.hpp"
 #include "exit_codes.hpp"
+#include "output_file.hpp"
 #include "json.hpp"
 
 namespace exosim {
@@ -297,10 +298,7 @@ int runValidate(const ValidateArgs& args) {
   int rc = kExitOk;
   const std::optional<Config> cfg = loadConfigArgs(args.config, &rc);
   if (!cfg) return rc;
-  if (args.config.print_config) {
-    std::cout << effectiveConfigYaml(*cfg) << std::flush;
-    return std::cout ? kExitOk : (std::cerr << "exosim: cannot write to standard output\n", kExitIo);
-  }
+  if (args.config.print_config) return writeStdout(effectiveConfigYaml(*cfg));
   // What eval rejects (a vertical link, M not positive definite) is invalid here too.
   Diagnostics diag(cfg->source);
   const std::optional<EvalResult> ev = evaluate(*cfg, diag);
@@ -309,11 +307,8 @@ int runValidate(const ValidateArgs& args) {
     return kExitUsage;
   }
   const Summary s = summarize(*cfg, *ev);
-  std::cout << (args.format == "json" ? json(s) : text(s)) << std::flush;
-  if (!std::cout) {
-    std::cerr << "exosim: cannot write to standard output\n";
-    return kExitIo;
-  }
+  if (const int rc_out = writeStdout(args.format == "json" ? json(s) : text(s)); rc_out != kExitOk)
+    return rc_out;
   for (const std::string& w : s.warnings) std::cerr << cfg->source << ": warning: " << w << '\n';
   return kExitOk;
 }
