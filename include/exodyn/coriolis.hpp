@@ -4,42 +4,56 @@
 #include <Eigen/Core>
 
 #include "exodyn/data.hpp"
+#include "exodyn/detail/checks.hpp"
 #include "exodyn/detail/mu_sum.hpp"
 #include "exodyn/kinematics.hpp"
 #include "exodyn/model.hpp"
+#include "exodyn/rules/velocity.hpp"
 
 namespace exodyn {
 
-/// coriolis(q, q̇) into data.coriolis: every term of Lagrange's equations quadratic in q̇.
-///   coriolis_i = J_iᵀ Σ_j μ_ij α_j  +  rotary terms of link i (C2):
-///     φ_i: −2 I_i sin ψ_i cos ψ_i φ̇_i ψ̇_i,   ψ_i: I_i sin ψ_i cos ψ_i φ̇_i²,   l_i: 0,
-/// with α_j of C1. The sum over j is evaluated in O(n) (docs/model.md §5).
-namespace detail {
-/// coriolis() at the frames already in data.
+/// α_i (rule C1) of every link into data.alpha: the part of d²/dt² (l_i u_i) quadratic in
+/// the rates. Needs the frames.
 template <typename Scalar, int N, typename TangentVector>
-void coriolisFromFrames(const ModelTpl<Scalar, N>& model, DataTpl<Scalar, N>& data,
-                        const Eigen::MatrixBase<TangentVector>& qd) {
-  detail::computeAlpha(model, data, qd);
+void computeAlpha(const ModelTpl<Scalar, N>& model, DataTpl<Scalar, N>& data,
+                  const Eigen::MatrixBase<TangentVector>& qd) {
+  detail::checkVector(model, qd);
+  for (int i = 0; i < model.nlinks(); ++i) {
+    const rules::FrameComponents<Scalar> a =
+        rules::alpha(data.length[i], data.cos_psi[i], data.sin_psi[i], Scalar(qd[model.idxPhi(i)]),
+                     Scalar(qd[model.idxPsi(i)]), Scalar(qd[model.idxLength(i)]));
+    data.alpha.col(i) = a.phi * data.e_phi.col(i) + a.psi * data.e_psi.col(i) + a.u * data.u.col(i);
+  }
+}
+
+/// coriolis() at the frames already in data (phase two):
+///   C3: coriolis_i = J_iᵀ Σ_j μ_ij α_j (C1, the sum by N1) + the rotary terms C2 of link i.
+template <typename Scalar, int N, typename TangentVector>
+const typename DataTpl<Scalar, N>::VectorQ& coriolisFromFrames(const ModelTpl<Scalar, N>& model,
+                                                              DataTpl<Scalar, N>& data,
+                                                              const Eigen::MatrixBase<TangentVector>& qd) {
+  computeAlpha(model, data, qd);
   detail::muWeightedSum(model, data, data.alpha);
   detail::projectMuSum(model, data, data.coriolis);
   for (int i = 0; i < model.nlinks(); ++i) {
-    const Scalar& I = model.link(i).inertia;
-    const Scalar sc = data.sin_psi[i] * data.cos_psi[i];
-    const Scalar &fd = qd[model.idxPhi(i)], &pd = qd[model.idxPsi(i)];
-    data.coriolis[model.idxPhi(i)] -= Scalar(2) * I * sc * fd * pd;
-    data.coriolis[model.idxPsi(i)] += I * sc * fd * fd;
+    const rules::AngleTerms<Scalar> c2 =
+        rules::rotaryVelocityTerms(model.link(i).inertia, data.cos_psi[i], data.sin_psi[i],
+                                   Scalar(qd[model.idxPhi(i)]), Scalar(qd[model.idxPsi(i)]));
+    data.coriolis[model.idxPhi(i)] += c2.phi;
+    data.coriolis[model.idxPsi(i)] += c2.psi;
   }
+  return data.coriolis;
 }
-}  // namespace detail
 
+/// coriolis(q, q̇) into data.coriolis: every term of Lagrange's equations quadratic in q̇
+/// (C3), in O(n).
 template <typename Scalar, int N, typename ConfigVector, typename TangentVector>
 const typename DataTpl<Scalar, N>::VectorQ& coriolis(const ModelTpl<Scalar, N>& model,
                                                     DataTpl<Scalar, N>& data,
                                                     const Eigen::MatrixBase<ConfigVector>& q,
                                                     const Eigen::MatrixBase<TangentVector>& qd) {
   computeFrames(model, data, q);
-  detail::coriolisFromFrames(model, data, qd);
-  return data.coriolis;
+  return coriolisFromFrames(model, data, qd);
 }
 
 }  // namespace exodyn

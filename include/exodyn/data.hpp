@@ -28,27 +28,38 @@ struct DataTpl {
   Matrix3N u, e_phi, e_psi;
 
   // Kinematics (kinematics.hpp): proximal joint p_i, distal end d_i, COM c_i and their velocities;
-  // rod_velocity v_i = d/dt (l_i u_i).
+  // rod_velocity ṙ_i = d/dt (l_i u_i) = J_i q̇_i (rule J1).
   Matrix3N joint, distal, com;
   Matrix3N joint_velocity, distal_velocity, com_velocity, rod_velocity;
 
-  // α_i: the velocity-product part of d²/dt² (l_i u_i) (docs/model.md §4, eq. C1).
+  // α_i: the velocity-product part of d²/dt² (l_i u_i) (docs/model.md §4, rule C1).
   Matrix3N alpha;
-  // Work arrays of the μ-weighted sums Σ_j μ_ij X_j (docs/model.md §5).
-  Matrix3N rod_acceleration, mu_sum, prefix, subtree;
+  // r̈_i = J_i q̈_i + α_i, the rod accelerations (inverseDynamics, rule N2).
+  Matrix3N rod_acceleration;
+  // The μ-weighted sums F_i = Σ_j μ_ij X_j (rule N1) and their two work arrays: the sums
+  // over ancestors (prefix) and over subtrees (subtree).
+  Matrix3N mu_sum, prefix, subtree;
 
-  // O(n) forward dynamics (docs/model.md §8.2): right-hand sides and solutions in
-  // distal-point coordinates, and the 3×3 blocks of the tree-structured matrix K'
-  // (diagonal D_i, coupling C_i to the parent), stored side by side.
+  // O(n) factorization and forward dynamics (docs/model.md §8.2): right-hand sides and
+  // solutions in distal-point coordinates (rule O3), and the 3×3 blocks of the
+  // tree-structured matrix K' (rule O1), stored side by side: fd_pivot_inv holds the
+  // inverted pivots D_i⁻¹ after factorMass (rule O2), fd_coupling the couplings C_i to the parent.
   Matrix3N fd_rhs, fd_sol;
-  Eigen::Matrix<Scalar, 3, Dofs> fd_diag, fd_coupling;
-  Eigen::ComputationInfo mass_factor_info = Eigen::Success;  ///< of the last factorMass
+  Eigen::Matrix<Scalar, 3, Dofs> fd_pivot_inv, fd_coupling;
+  /// Success, or NumericalIssue when the last factorization of M failed (factorMass,
+  /// forwardDynamics, forwardDynamicsRecursive: then data.qdd is NaN). One convention for both
+  /// forward dynamics.
+  Eigen::ComputationInfo mass_factor_info = Eigen::Success;
 
   MatrixQ M;  ///< mass matrix (mass_matrix.hpp)
   VectorQ coriolis, gravity, elastic, damping, h;  ///< terms of h(q, q̇)
   VectorQ tau;  ///< output of inverseDynamics
   VectorQ qdd;  ///< output of forwardDynamics
   Eigen::LLT<MatrixQ> llt;  ///< Cholesky factor of M (forwardDynamics)
+
+  /// True when this workspace was made for `model` (same number of links). The algorithms
+  /// assert it in debug builds (EXODYN_ASSERT).
+  bool fits(const Model& model) const { return u.cols() == model.nlinks(); }
 
   // The factor is constructed in place at its size (LLT(Index) preallocates; assigning one
   // would copy its not-yet-set info()).
@@ -61,7 +72,7 @@ struct DataTpl {
                         &distal_velocity, &com_velocity, &rod_velocity, &alpha,
                         &rod_acceleration, &mu_sum, &prefix, &subtree, &fd_rhs, &fd_sol})
       m->setZero(3, n);
-    fd_diag.setZero(3, 3 * n);
+    fd_pivot_inv.setZero(3, 3 * n);
     fd_coupling.setZero(3, 3 * n);
     M.setZero(3 * n, 3 * n);
     for (VectorQ* v : {&coriolis, &gravity, &elastic, &damping, &h, &tau, &qdd}) v->setZero(3 * n);

@@ -13,5 +13,7 @@
 #include "exodyn/mass_solve.hpp"
 #include "exodyn/matrix_form.hpp"
 #include "exodyn/model.hpp"
+#include "exodyn/rod_jacobian.hpp"
+#include "exodyn/rules.hpp"
 #include "exodyn/validate.hpp"
 #include "exodyn/version.hpp"

@@ -1,4 +1,5 @@
-// exodyn — kinematics of the rod system (docs/model.md §1, §3).
+// exodyn — kinematics of the rod system (docs/model.md §1, §3): the frames (phase one of
+// every algorithm), positions, velocities and the distal Jacobian.
 #pragma once
 
 #include <Eigen/Core>
@@ -6,20 +7,23 @@
 #include <cmath>
 
 #include "exodyn/data.hpp"
+#include "exodyn/detail/checks.hpp"
 #include "exodyn/model.hpp"
+#include "exodyn/rod_jacobian.hpp"
+#include "exodyn/rules/frame.hpp"
 
 namespace exodyn {
 
-/// Link frames from q (docs/model.md §1):
-///   u_i     = (cos ψ cos φ, cos ψ sin φ, sin ψ)        rod direction
-///   e_phi_i = (−sin φ, cos φ, 0)                      ∂u/∂φ = cos ψ · e_phi
-///   e_psi_i = (−sin ψ cos φ, −sin ψ sin φ, cos ψ)    ∂u/∂ψ = e_psi
-/// (u, e_phi, e_psi) is orthonormal.
+/// Phase one: the link frames of q (rule K1, docs/model.md §1) into data — cos/sin of φ_i
+/// and ψ_i, l_i, and (u, e_φ, e_ψ) per link. Every `…FromFrames` term and the O(n)
+/// algorithms read these; call it once per q.
 template <typename Scalar, int N, typename ConfigVector>
 void computeFrames(const ModelTpl<Scalar, N>& model, DataTpl<Scalar, N>& data,
                    const Eigen::MatrixBase<ConfigVector>& q) {
   using std::cos;
   using std::sin;
+  detail::checkData(model, data);
+  detail::checkVector(model, q);
   const int n = model.nlinks();
   for (int i = 0; i < n; ++i) {
     const Scalar& phi = q[model.idxPhi(i)];
@@ -30,18 +34,26 @@ void computeFrames(const ModelTpl<Scalar, N>& model, DataTpl<Scalar, N>& data,
     data.cos_psi[i] = cp;
     data.sin_psi[i] = sp;
     data.length[i] = q[model.idxLength(i)];
-    data.u.col(i) << cp * cf, cp * sf, sp;
-    data.e_phi.col(i) << -sf, cf, Scalar(0);
-    data.e_psi.col(i) << -sp * cf, -sp * sf, cp;
+    const rules::Frame<Scalar> F = rules::frame(cf, sf, cp, sp);  // K1
+    data.u.col(i) << F.u[0], F.u[1], F.u[2];
+    data.e_phi.col(i) << F.e_phi[0], F.e_phi[1], F.e_phi[2];
+    data.e_psi.col(i) << F.e_psi[0], F.e_psi[1], F.e_psi[2];
   }
 }
 
-/// Positions: joint p_i (p = 0 at a root, else the parent's distal end), distal end
-/// d_i = p_i + l_i u_i, COM c_i = p_i + n_i l_i u_i. Calls computeFrames.
-template <typename Scalar, int N, typename ConfigVector>
-void forwardKinematics(const ModelTpl<Scalar, N>& model, DataTpl<Scalar, N>& data,
-                       const Eigen::MatrixBase<ConfigVector>& q) {
-  computeFrames(model, data, q);
+namespace detail {
+/// cos Δ and sin Δ of Δ = φ_i − φ_j from the frames (angle-difference identities).
+template <typename Scalar, int N>
+void cosSinDelta(const DataTpl<Scalar, N>& data, int i, int j, Scalar& cd, Scalar& sd) {
+  cd = data.cos_phi[i] * data.cos_phi[j] + data.sin_phi[i] * data.sin_phi[j];
+  sd = data.sin_phi[i] * data.cos_phi[j] - data.cos_phi[i] * data.sin_phi[j];
+}
+}  // namespace detail
+
+/// Positions at the frames in data (rule K2): joint p_i (0 at a root, else the parent's
+/// distal end), distal end d_i = p_i + l_i u_i, COM c_i = p_i + n_i l_i u_i.
+template <typename Scalar, int N>
+void positionsFromFrames(const ModelTpl<Scalar, N>& model, DataTpl<Scalar, N>& data) {
   for (int i = 0; i < model.nlinks(); ++i) {
     const int p = model.parent(i);
     if (p == kBase)
@@ -54,20 +66,23 @@ void forwardKinematics(const ModelTpl<Scalar, N>& model, DataTpl<Scalar, N>& dat
   }
 }
 
-/// Rod velocity v_i = d/dt (l_i u_i) = J_i (φ̇_i, ψ̇_i, l̇_i) with
-/// J_i = [l_i cos ψ_i e_phi_i, l_i e_psi_i, u_i] (docs/model.md §3). Needs the frames.
+/// Positions of joints, distal ends and COMs (rule K2). Calls computeFrames.
+template <typename Scalar, int N, typename ConfigVector>
+void forwardKinematics(const ModelTpl<Scalar, N>& model, DataTpl<Scalar, N>& data,
+                       const Eigen::MatrixBase<ConfigVector>& q) {
+  computeFrames(model, data, q);
+  positionsFromFrames(model, data);
+}
+
+/// Rod velocities ṙ_i = J_i q̇_i (rule J1) into data.rod_velocity. Needs the frames.
 template <typename Scalar, int N, typename TangentVector>
 void computeRodVelocities(const ModelTpl<Scalar, N>& model, DataTpl<Scalar, N>& data,
                           const Eigen::MatrixBase<TangentVector>& qd) {
-  for (int i = 0; i < model.nlinks(); ++i) {
-    const Scalar& l = data.length[i];
-    data.rod_velocity.col(i) = (l * data.cos_psi[i] * qd[model.idxPhi(i)]) * data.e_phi.col(i) +
-                               (l * qd[model.idxPsi(i)]) * data.e_psi.col(i) +
-                               qd[model.idxLength(i)] * data.u.col(i);
-  }
+  detail::checkVector(model, qd);
+  for (int i = 0; i < model.nlinks(); ++i) data.rod_velocity.col(i) = rodJacobianTimes(model, data, i, qd);
 }
 
-/// Positions and velocities of joints, distal ends and COMs.
+/// Positions and velocities of joints, distal ends and COMs (rule K2 and its derivative).
 template <typename Scalar, int N, typename ConfigVector, typename TangentVector>
 void forwardKinematics(const ModelTpl<Scalar, N>& model, DataTpl<Scalar, N>& data,
                        const Eigen::MatrixBase<ConfigVector>& q,
@@ -88,18 +103,20 @@ void forwardKinematics(const ModelTpl<Scalar, N>& model, DataTpl<Scalar, N>& dat
 
 /// Jacobian (3 × 3n) of link `link`'s distal end with respect to q, at the frames
 /// last computed in `data` (call computeFrames or forwardKinematics first).
-/// Column blocks of the link itself and of its ancestors are J_a (docs/model.md §3);
+/// Column blocks of the link itself and of its ancestors are J_a (rule J1, docs/model.md §3);
 /// all others are zero.
 template <typename Scalar, int N, typename JacobianMatrix>
 void distalJacobian(const ModelTpl<Scalar, N>& model, const DataTpl<Scalar, N>& data, int link,
                     const Eigen::MatrixBase<JacobianMatrix>& J_) {
   auto& J = const_cast<Eigen::MatrixBase<JacobianMatrix>&>(J_).derived();
+  EXODYN_ASSERT(J.rows() == 3 && J.cols() == model.nq(), "exodyn: distalJacobian needs a 3 x 3n matrix");
   J.setZero();
+  Eigen::Matrix<Scalar, 3, 3> Ja;
   for (int a = link; a != kBase; a = model.parent(a)) {
-    const Scalar& l = data.length[a];
-    J.col(model.idxPhi(a)) = (l * data.cos_psi[a]) * data.e_phi.col(a);
-    J.col(model.idxPsi(a)) = l * data.e_psi.col(a);
-    J.col(model.idxLength(a)) = data.u.col(a);
+    rodJacobian(data, a, Ja);
+    J.col(model.idxPhi(a)) = Ja.col(0);
+    J.col(model.idxPsi(a)) = Ja.col(1);
+    J.col(model.idxLength(a)) = Ja.col(2);
   }
 }
 

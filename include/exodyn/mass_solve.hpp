@@ -1,19 +1,22 @@
 // exodyn — O(n) factorization of the mass matrix and solves with it, without forming M
-// (docs/model.md §8.2).
+// (docs/model.md §8.2, rules O1–O3).
 #pragma once
 
 #include <Eigen/Core>
 
 #include "exodyn/data.hpp"
+#include "exodyn/detail/checks.hpp"
 #include "exodyn/kinematics.hpp"
 #include "exodyn/model.hpp"
+#include "exodyn/rod_jacobian.hpp"
 
 namespace exodyn {
 namespace detail {
 
 /// Inverse of a symmetric 3×3 matrix by cofactors; false unless A is positive definite
 /// (Sylvester: the leading minors are positive) and not numerically singular: each minor
-/// must exceed 1e-13 of the product of its diagonal entries (its Hadamard bound).
+/// must exceed `tiny` (≈ 450 ε: 1e-13 for double) of the product of its diagonal entries
+/// (its Hadamard bound).
 template <typename Scalar>
 bool invertSpd3(const Eigen::Matrix<Scalar, 3, 3>& A, Eigen::Matrix<Scalar, 3, 3>& inv) {
   const Scalar c00 = A(1, 1) * A(2, 2) - A(1, 2) * A(1, 2);
@@ -21,7 +24,7 @@ bool invertSpd3(const Eigen::Matrix<Scalar, 3, 3>& A, Eigen::Matrix<Scalar, 3, 3
   const Scalar c02 = A(0, 1) * A(1, 2) - A(0, 2) * A(1, 1);
   const Scalar det = A(0, 0) * c00 + A(0, 1) * c01 + A(0, 2) * c02;
   const Scalar minor2 = A(0, 0) * A(1, 1) - A(0, 1) * A(0, 1);
-  const Scalar tiny(1e-13);
+  const Scalar tiny = Scalar(450) * Scalar(Eigen::NumTraits<Scalar>::epsilon());
   if (!(A(0, 0) > Scalar(0)) || !(minor2 > tiny * A(0, 0) * A(1, 1)) ||
       !(det > tiny * A(0, 0) * A(1, 1) * A(2, 2)))
     return false;
@@ -35,28 +38,18 @@ bool invertSpd3(const Eigen::Matrix<Scalar, 3, 3>& A, Eigen::Matrix<Scalar, 3, 3
   return true;
 }
 
-/// z_i = J_i⁻ᵀ b_i: a generalized force of link i as a force on its rod vector r_i.
-template <typename Scalar, int N, typename Vector>
-Eigen::Matrix<Scalar, 3, 1> rodForce(const ModelTpl<Scalar, N>& model, const DataTpl<Scalar, N>& data,
-                                     int i, const Eigen::MatrixBase<Vector>& b) {
+/// O1, rotary part: P_i = (I_i / l_i²)(I₃ − u_i u_iᵀ), the rotary inertia of link i as a 3×3
+/// matrix on its rod vector (J_iᵀ P_i J_i = diag(I_i cos²ψ_i, I_i, 0), the rotary part of M3).
+template <typename Scalar, int N>
+Eigen::Matrix<Scalar, 3, 3> rotaryRodInertia(const ModelTpl<Scalar, N>& model, const DataTpl<Scalar, N>& data,
+                                             int i) {
   const Scalar& l = data.length[i];
-  return (b[model.idxPhi(i)] / (l * data.cos_psi[i])) * data.e_phi.col(i) +
-         (b[model.idxPsi(i)] / l) * data.e_psi.col(i) + b[model.idxLength(i)] * data.u.col(i);
+  return (model.link(i).inertia / (l * l)) *
+         (Eigen::Matrix<Scalar, 3, 3>::Identity() - data.u.col(i) * data.u.col(i).transpose());
 }
 
-/// q̈_i = J_i⁻¹ w_i for a rod acceleration w_i (J_i = R_i diag(l cos ψ, l, 1), R_i orthonormal).
-template <typename Scalar, int N, typename Vec3, typename OutVector>
-void toGeneralized(const ModelTpl<Scalar, N>& model, const DataTpl<Scalar, N>& data, int i,
-                   const Eigen::MatrixBase<Vec3>& w, const Eigen::MatrixBase<OutVector>& out_) {
-  auto& out = const_cast<Eigen::MatrixBase<OutVector>&>(out_).derived();
-  const Scalar& l = data.length[i];
-  out[model.idxPhi(i)] = data.e_phi.col(i).dot(w) / (l * data.cos_psi[i]);
-  out[model.idxPsi(i)] = data.e_psi.col(i).dot(w) / l;
-  out[model.idxLength(i)] = data.u.col(i).dot(w);
-}
-
-/// Solves K a = z for rod accelerations a (docs/model.md §8.2) with the factor of
-/// factorMass: z in data.fd_rhs (overwritten), a out in data.fd_sol. Two O(n) sweeps.
+/// O3: solves K a = z for rod accelerations a with the factor of factorMass: z in
+/// data.fd_rhs (overwritten), a out in data.fd_sol. Two O(n) sweeps.
 template <typename Scalar, int N>
 void solveRodSystem(const ModelTpl<Scalar, N>& model, DataTpl<Scalar, N>& data) {
   const int n = model.nlinks();
@@ -71,13 +64,13 @@ void solveRodSystem(const ModelTpl<Scalar, N>& model, DataTpl<Scalar, N>& data) 
     const int p = model.parent(i);
     if (p != kBase)
       data.fd_rhs.col(p) -= data.fd_coupling.template block<3, 3>(0, 3 * i) *
-                            (data.fd_diag.template block<3, 3>(0, 3 * i) * data.fd_rhs.col(i));
+                            (data.fd_pivot_inv.template block<3, 3>(0, 3 * i) * data.fd_rhs.col(i));
   }
   // Root to leaves: distal-point accelerations v_i = D_i⁻¹ (rhs_i − C_i v_p).
   for (int i = 0; i < n; ++i) {
     const int p = model.parent(i);
     if (p != kBase) data.fd_rhs.col(i) -= data.fd_coupling.template block<3, 3>(0, 3 * i) * data.fd_sol.col(p);
-    data.fd_sol.col(i) = data.fd_diag.template block<3, 3>(0, 3 * i) * data.fd_rhs.col(i);
+    data.fd_sol.col(i) = data.fd_pivot_inv.template block<3, 3>(0, 3 * i) * data.fd_rhs.col(i);
   }
   // Rod accelerations a_i = v_i − v_parent (children first: v_parent is still in place).
   for (int i = n - 1; i >= 0; --i) {
@@ -89,58 +82,60 @@ void solveRodSystem(const ModelTpl<Scalar, N>& model, DataTpl<Scalar, N>& data) 
 }  // namespace detail
 
 /// Factors M(q) = Bᵀ K B in O(n) at the frames in data (computeFrames first): in distal-point
-/// velocities K becomes the tree-structured K' (docs/model.md §8.2), whose 3×3 pivots are
-/// inverted leaves to root without fill-in. Keeps D_i⁻¹ in data.fd_diag and the couplings C_i
-/// in data.fd_coupling. Sets and returns data.mass_factor_info: NumericalIssue if a pivot is
-/// not positive definite (cos ψ_i = 0, l_i = 0, or a singular model).
+/// velocities K becomes the tree-structured K' (rule O1, docs/model.md §8.2), whose 3×3 pivots
+/// are inverted leaves to root without fill-in (rule O2). Keeps D_i⁻¹ in data.fd_pivot_inv and
+/// the couplings C_i in data.fd_coupling. Sets and returns data.mass_factor_info:
+/// NumericalIssue if a pivot is not positive definite (cos ψ_i = 0, l_i = 0, or a singular model).
 template <typename Scalar, int N>
 Eigen::ComputationInfo factorMass(const ModelTpl<Scalar, N>& model, DataTpl<Scalar, N>& data) {
   using Matrix3 = Eigen::Matrix<Scalar, 3, 3>;
+  detail::checkData(model, data);
   const int n = model.nlinks();
-  for (int i = 0; i < n; ++i) data.fd_diag.template block<3, 3>(0, 3 * i).setZero();
-  // Blocks of K': link i's kinetic energy ½ m |(1 − n) ḋ_p + n ḋ_i|² + ½ ṙᵀ P ṙ adds
-  // m n² I + P to (i, i), m (1 − n)² I + P to (p, p) and C_i = m n (1 − n) I − P to (i, p).
+  for (int i = 0; i < n; ++i) data.fd_pivot_inv.template block<3, 3>(0, 3 * i).setZero();
+  // O1: link i's kinetic energy ½ m |(1 − n) ḋ_p + n ḋ_i|² + ½ ṙᵀ P ṙ adds m n² I + P to
+  // (i, i), m (1 − n)² I + P to (p, p) and C_i = m n (1 − n) I − P to (i, p).
   for (int i = 0; i < n; ++i) {
     const auto& L = model.link(i);
-    const Scalar& l = data.length[i];
-    const Scalar beta = L.inertia / (l * l);
-    const Matrix3 P = beta * (Matrix3::Identity() - data.u.col(i) * data.u.col(i).transpose());
+    const Matrix3 P = detail::rotaryRodInertia(model, data, i);
     const Scalar nn = L.com_ratio, mm = L.mass, rest = Scalar(1) - nn;
-    data.fd_diag.template block<3, 3>(0, 3 * i) += P;
-    data.fd_diag.template block<3, 3>(0, 3 * i).diagonal().array() += mm * nn * nn;
+    data.fd_pivot_inv.template block<3, 3>(0, 3 * i) += P;
+    data.fd_pivot_inv.template block<3, 3>(0, 3 * i).diagonal().array() += mm * nn * nn;
     const int p = model.parent(i);
     if (p != kBase) {
-      data.fd_diag.template block<3, 3>(0, 3 * p) += P;
-      data.fd_diag.template block<3, 3>(0, 3 * p).diagonal().array() += mm * rest * rest;
+      data.fd_pivot_inv.template block<3, 3>(0, 3 * p) += P;
+      data.fd_pivot_inv.template block<3, 3>(0, 3 * p).diagonal().array() += mm * rest * rest;
       data.fd_coupling.template block<3, 3>(0, 3 * i) = -P;
       data.fd_coupling.template block<3, 3>(0, 3 * i).diagonal().array() += mm * nn * rest;
     }
   }
-  // Leaves to root: D_p −= C_i D_i⁻¹ C_i (C_i symmetric); keep D_i⁻¹.
+  // O2: leaves to root, D_p −= C_i D_i⁻¹ C_i (C_i symmetric); keep D_i⁻¹.
   data.mass_factor_info = Eigen::Success;
   for (int i = n - 1; i >= 0; --i) {
     Matrix3 inv;
-    if (!detail::invertSpd3(Matrix3(data.fd_diag.template block<3, 3>(0, 3 * i)), inv)) {
+    if (!detail::invertSpd3(Matrix3(data.fd_pivot_inv.template block<3, 3>(0, 3 * i)), inv)) {
       data.mass_factor_info = Eigen::NumericalIssue;
       return data.mass_factor_info;
     }
-    data.fd_diag.template block<3, 3>(0, 3 * i) = inv;
+    data.fd_pivot_inv.template block<3, 3>(0, 3 * i) = inv;
     const int p = model.parent(i);
     if (p != kBase) {
       const Matrix3 C = data.fd_coupling.template block<3, 3>(0, 3 * i);
-      data.fd_diag.template block<3, 3>(0, 3 * p) -= C * inv * C;
+      data.fd_pivot_inv.template block<3, 3>(0, 3 * p) -= C * inv * C;
     }
   }
   return data.mass_factor_info;
 }
 
-/// x = M(q)⁻¹ b in O(n) with the factor of factorMass (same q). Allocation-free.
+/// x = M(q)⁻¹ b in O(n) with the factor of factorMass (same q), rule O3: z_i = J_i⁻ᵀ b_i (J4),
+/// the rod system, x_i = J_i⁻¹ a_i (J3). Allocation-free.
 template <typename Scalar, int N, typename RhsVector, typename OutVector>
 void solveMass(const ModelTpl<Scalar, N>& model, DataTpl<Scalar, N>& data,
                const Eigen::MatrixBase<RhsVector>& b, const Eigen::MatrixBase<OutVector>& x) {
-  for (int i = 0; i < model.nlinks(); ++i) data.fd_rhs.col(i) = detail::rodForce(model, data, i, b);
+  detail::checkVector(model, b);
+  detail::checkVector(model, x);
+  for (int i = 0; i < model.nlinks(); ++i) data.fd_rhs.col(i) = rodJacobianInverseTransposeTimes(model, data, i, b);
   detail::solveRodSystem(model, data);
-  for (int i = 0; i < model.nlinks(); ++i) detail::toGeneralized(model, data, i, data.fd_sol.col(i), x);
+  for (int i = 0; i < model.nlinks(); ++i) rodJacobianInverseTimes(model, data, i, data.fd_sol.col(i), x);
 }
 
 }  // namespace exodyn

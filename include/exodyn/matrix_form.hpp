@@ -15,6 +15,7 @@
 #include "exodyn/data.hpp"
 #include "exodyn/kinematics.hpp"
 #include "exodyn/model.hpp"
+#include "exodyn/rules/velocity.hpp"
 
 namespace exodyn {
 
@@ -38,46 +39,43 @@ struct VelocityMatricesTpl {
   }
 };
 
-/// Fills the velocity matrices at q by rules V1–V15 (docs/model.md §4.3): for a row of
-/// link i and a column of link j with μ = μ_ij, Δ = φ_i − φ_j, plus the rotary terms of
-/// link i on the diagonal.
+/// Fills the velocity matrices at the frames in data (phase two) by rules V1–V15
+/// (docs/model.md §4.3): for a row of link i and a column of link j with μ = μ_ij,
+/// Δ = φ_i − φ_j, plus the rotary terms C2 of link i on the diagonal.
+template <typename Scalar, int N>
+void velocityMatricesFromFrames(const ModelTpl<Scalar, N>& model, const DataTpl<Scalar, N>& data,
+                                VelocityMatricesTpl<Scalar, N>& V) {
+  const int n = model.nlinks();
+  typename VelocityMatricesTpl<Scalar, N>::Matrix* mats[5];
+  mats[rules::kD] = &V.D;
+  mats[rules::kE] = &V.E;
+  mats[rules::kG] = &V.G;
+  mats[rules::kH] = &V.H;
+  mats[rules::kF] = &V.F;
+  for (int i = 0; i < n; ++i) {
+    const int rows[3] = {model.idxPhi(i), model.idxPsi(i), model.idxLength(i)};
+    for (int j = 0; j < n; ++j) {
+      Scalar cd, sd;
+      detail::cosSinDelta(data, i, j, cd, sd);
+      const rules::VelocityBlock<Scalar> B =
+          rules::velocityBlock(model.mu(i, j), data.length[i], data.cos_psi[i], data.sin_psi[i], data.length[j],
+                               data.cos_psi[j], data.sin_psi[j], cd, sd);  // V1–V15
+      for (int r = 0; r < 3; ++r)
+        for (int v = 0; v < 5; ++v) (*mats[v])(rows[r], j) = B.v[r][v];
+    }
+    // C2: −κ_i in G(φ_i, i), +κ_i in D(ψ_i, i).
+    const Scalar k = rules::rotaryCoefficient(model.link(i).inertia, data.cos_psi[i], data.sin_psi[i]);
+    V.G(rows[0], i) -= k;
+    V.D(rows[1], i) += k;
+  }
+}
+
+/// The velocity matrices at q (computeFrames, then velocityMatricesFromFrames).
 template <typename Scalar, int N, typename ConfigVector>
 void velocityMatrices(const ModelTpl<Scalar, N>& model, DataTpl<Scalar, N>& data,
                       const Eigen::MatrixBase<ConfigVector>& q, VelocityMatricesTpl<Scalar, N>& V) {
   computeFrames(model, data, q);
-  const int n = model.nlinks();
-  for (int i = 0; i < n; ++i) {
-    const Scalar &ci = data.cos_psi[i], &si = data.sin_psi[i], &li = data.length[i];
-    const int f = model.idxPhi(i), p = model.idxPsi(i), r = model.idxLength(i);
-    for (int j = 0; j < n; ++j) {
-      const Scalar mu = model.mu(i, j);
-      const Scalar &cj = data.cos_psi[j], &sj = data.sin_psi[j], &lj = data.length[j];
-      const Scalar cd = data.cos_phi[i] * data.cos_phi[j] + data.sin_phi[i] * data.sin_phi[j];
-      const Scalar sd = data.sin_phi[i] * data.cos_phi[j] - data.cos_phi[i] * data.sin_phi[j];
-      // φ_i row: projections on l_i cos ψ_i e_phi_i.
-      V.D(f, j) = mu * li * lj * ci * cj * sd;         // V1
-      V.E(f, j) = mu * li * lj * ci * cj * sd;         // V2
-      V.G(f, j) = -mu * li * lj * ci * sj * cd;        // V3
-      V.H(f, j) = mu * li * ci * cj * cd;              // V4
-      V.F(f, j) = mu * li * ci * sj * sd;              // V5
-      // ψ_i row: projections on l_i e_psi_i.
-      V.D(p, j) = mu * li * lj * si * cj * cd;                // V6
-      V.E(p, j) = mu * li * lj * (si * cj * cd - ci * sj);    // V7
-      V.G(p, j) = mu * li * lj * si * sj * sd;                // V8
-      V.H(p, j) = -mu * li * si * cj * sd;                    // V9
-      V.F(p, j) = mu * li * (si * sj * cd + ci * cj);         // V10
-      // l_i row: projections on u_i.
-      V.D(r, j) = -mu * lj * ci * cj * cd;            // V11
-      V.E(r, j) = -mu * lj * (ci * cj * cd + si * sj);  // V12
-      V.G(r, j) = -mu * lj * ci * sj * sd;            // V13
-      V.H(r, j) = mu * ci * cj * sd;                  // V14
-      V.F(r, j) = mu * (si * cj - ci * sj * cd);      // V15
-    }
-    // Rotary terms of ½ I_i (ψ̇² + cos²ψ φ̇²) (C2): −2 I s c φ̇ψ̇ in φ_i, I s c φ̇² in ψ_i.
-    const Scalar& I = model.link(i).inertia;
-    V.G(f, i) -= I * si * ci;
-    V.D(p, i) += I * si * ci;
-  }
+  velocityMatricesFromFrames(model, data, V);
 }
 
 }  // namespace exodyn

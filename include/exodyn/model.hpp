@@ -8,6 +8,8 @@
 #include <utility>
 #include <vector>
 
+#include "exodyn/rules/mass.hpp"
+
 namespace exodyn {
 
 /// Compile-time size helpers: 3 generalized coordinates per link (φ, ψ, l).
@@ -91,26 +93,24 @@ class ModelTpl {
   int idxLength(int i) const { return 2 * nlinks() + i; }
 
   /// True when `a` is a strict ancestor of `j` (a lies on the path from j to O).
-  bool isAncestor(int a, int j) const {
-    for (int k = parentOrBase(j); k != kBase; k = parentOrBase(k))
-      if (k == a) return true;
-    return false;
-  }
+  bool isAncestor(int a, int j) const { return rules::isAncestor(parentOf(), a, j); }
 
   /// Σ m_k over the strict descendants of link i (the links distal to it).
   const Scalar& distalMass(int i) const { return distal_mass_[static_cast<std::size_t>(i)]; }
-  /// μ_ii = m_i n_i² + Σ_{k ∈ desc(i)} m_k (docs/model.md §2, eq. M1).
+  /// μ_ii = m_i n_i² + Σ_{k ∈ desc(i)} m_k (docs/model.md §2, rule M1).
   const Scalar& muDiag(int i) const { return mu_diag_[static_cast<std::size_t>(i)]; }
-  /// γ_i = m_i n_i + Σ_{k ∈ desc(i)} m_k: μ_aj = γ_j for every ancestor a of j (eq. M2),
-  /// and the first-moment coefficient of gravity (eq. G1).
+  /// γ_i = m_i n_i + Σ_{k ∈ desc(i)} m_k: μ_aj = γ_j for every ancestor a of j (rule M2),
+  /// and the first-moment coefficient of gravity (rule G1).
   const Scalar& gamma(int i) const { return gamma_[static_cast<std::size_t>(i)]; }
 
   /// μ_ij of docs/model.md §2 for any pair (0 for links on different branches).
   Scalar mu(int i, int j) const {
-    if (i == j) return muDiag(i);
-    if (isAncestor(i, j)) return gamma(j);
-    if (isAncestor(j, i)) return gamma(i);
-    return Scalar(0);
+    const rules::MuRef r = rules::muRef(parentOf(), i, j);
+    switch (r.kind) {
+      case rules::MuRef::Kind::Diagonal: return muDiag(r.link);
+      case rules::MuRef::Kind::Gamma: return gamma(r.link);
+      default: return Scalar(0);
+    }
   }
 
   template <typename NewScalar>
@@ -127,21 +127,24 @@ class ModelTpl {
     const int p = links_[static_cast<std::size_t>(i)].parent;
     return (p >= 0 && p < i) ? p : kBase;
   }
+  /// The topology as the rules (rules/mass.hpp) read it.
+  auto parentOf() const {
+    return [this](int k) { return parentOrBase(k); };
+  }
 
+  /// The mass coefficients M1, M2 from the parameters (docs/model.md §2).
   void refresh() {
     const std::size_t n = links_.size();
     distal_mass_.assign(n, Scalar(0));
     mu_diag_.assign(n, Scalar(0));
     gamma_.assign(n, Scalar(0));
-    // Backward pass: children follow their parents, so one sweep accumulates subtrees.
-    for (int i = static_cast<int>(n) - 1; i >= 0; --i) {
-      const int p = parentOrBase(i);
-      if (p != kBase) distal_mass_[p] += distal_mass_[i] + links_[i].mass;
-    }
+    rules::distalMasses(static_cast<int>(n), parentOf(),
+                        [this](int k) { return links_[static_cast<std::size_t>(k)].mass; },
+                        distal_mass_);
     for (std::size_t i = 0; i < n; ++i) {
       const Link& L = links_[i];
-      mu_diag_[i] = L.mass * L.com_ratio * L.com_ratio + distal_mass_[i];
-      gamma_[i] = L.mass * L.com_ratio + distal_mass_[i];
+      mu_diag_[i] = rules::muDiag(L.mass, L.com_ratio, distal_mass_[i]);
+      gamma_[i] = rules::gamma(L.mass, L.com_ratio, distal_mass_[i]);
     }
   }
 
