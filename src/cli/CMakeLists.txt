@@ -31,12 +31,17 @@ add_library(exosim_core STATIC
   config_args.cpp
   diagnostics.cpp
   equations.cpp
+  equations_build.cpp
+  equations_printer.cpp
+  equations_sympy.cpp
+  equations_writers.cpp
   eval.cpp
   json.cpp
   key_path.cpp
   output_file.cpp
   output_formats.cpp
   schema.cpp
+  symbolic.cpp
   table_csv.cpp
 )
 target_include_directories(exosim_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -1,7 +1,7 @@
 // exosim — the equations of motion in symbols (`exosim equations`, docs/equations.md):
-// every element of the paper's matrix form (13)–(15) in closed form, built by the element
-// rules of docs/model.md (M1–M9, V1–V15, C2, G1, S1–S2) on a small expression tree, and
-// printed as text, LaTeX, Markdown or a SymPy script.
+// every element of the paper's matrix form (13)–(15) in closed form, computed by the
+// library's element rules (include/exodyn/rules/: M1–M9, V1–V15, C2, G1, S1–S2) on a
+// symbolic scalar (symbolic.hpp), and printed as text, LaTeX, Markdown or a SymPy script.
 #pragma once
 
 #include <Eigen/Core>
