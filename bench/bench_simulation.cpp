@@ -1,4 +1,4 @@
-// exodyn benchmarks — whole simulations with exodyn::Simulator (CVODE), wall time per run.
+// exodyn benchmarks — whole simulations with exodyn::sim::Simulator (CVODE), wall time per run.
 //
 //   sim/three_link/bdf              a leg (thigh, shank, foot) hanging from a fixed hip, axial
 //                                   springs k = 1e5 N/m, 10 s at rtol 1e-8, BDF, outputs every
@@ -32,7 +32,7 @@ namespace {
 
 using exodyn::LinkInputs;
 using exodyn::Model;
-using exodyn::SimulationOptions;
+using exodyn::sim::SimulationOptions;
 using exodyn_bench::kPi;
 
 struct Scenario {
@@ -109,10 +109,10 @@ SimulationOptions tenSeconds(SimulationOptions::Method method, double dt_out) {
 }
 
 void runSimulation(benchmark::State& st, const Scenario& sc, const SimulationOptions& opt) {
-  exodyn::SimulationResult last;
+  exodyn::sim::SimulationResult last;
   double wall = 0.0;
   for (auto _ : st) {
-    exodyn::Simulator sim(sc.model, sc.inputs, opt);  // setup is part of a run's cost
+    exodyn::sim::Simulator sim(sc.model, sc.inputs, opt);  // setup is part of a run's cost
     last = sim.run(sc.q0, sc.qd0, nullptr);
     benchmark::DoNotOptimize(last.t_final);
     if (!last.ok()) {
@@ -137,7 +137,7 @@ void runSimulation(benchmark::State& st, const Scenario& sc, const SimulationOpt
 }
 
 void runRhs(benchmark::State& st, const Scenario& sc) {
-  exodyn::SimulationSystem sys(sc.model, sc.inputs);
+  exodyn::sim::SimulationSystem sys(sc.model, sc.inputs);
   std::vector<double> y(static_cast<std::size_t>(sys.nstate())), yd(y.size());
   sys.packState(sc.q0, sc.qd0, y.data());
   double t = 0.0;

@@ -5,7 +5,7 @@
 // The controller runs on a fixed-size model (ModelTpl<double, 3>, DataTpl<double, 3>) with
 // every workspace preallocated: its loop does not touch the heap, which this program checks
 // by counting calls of operator new around each control step. The plant is a separate,
-// dynamic-size exodyn::Model integrated by exodyn::Simulator (CVODE), one run per period.
+// dynamic-size exodyn::Model integrated by exodyn::sim::Simulator (CVODE), one run per period.
 #include <exodyn/exodyn.hpp>
 #include <exodyn/sim/simulator.hpp>
 
@@ -344,14 +344,14 @@ int main(int argc, char** argv) {
       inputs[static_cast<std::size_t>(i)].torque_psi =
           exodyn::Torque::open(exodyn::Signal::constant(tau[kLinks + i]));
     }
-    exodyn::SimulationOptions so;
+    exodyn::sim::SimulationOptions so;
     so.t_start = t;
     so.t_end = static_cast<double>(k + 1) * dt;
     so.dt_out = dt;
-    exodyn::Simulator sim(plant, std::move(inputs), so);
+    exodyn::sim::Simulator sim(plant, std::move(inputs), so);
     bool reached = false;
-    const exodyn::SimulationResult res =
-        sim.run(q, qd, [&](const exodyn::SimulationSample& s) {
+    const exodyn::sim::SimulationResult res =
+        sim.run(q, qd, [&](const exodyn::sim::SimulationSample& s) {
           if (s.t >= so.t_end) {
             q_next = s.system.q();
             qd_next = s.system.qd();
@@ -392,9 +392,9 @@ int main(int argc, char** argv) {
               "controller mass error %+g%%\n",
               opt.law == Law::Exact ? "exact (partial feedback linearization)" : "rigid-length",
               opt.rate, opt.omega_n, kp, kd, 100.0 * opt.mass_error);
-  std::printf("  plant:   exodyn::Simulator (BDF, rtol %g), elastic lengths k = 1e5 N/m, "
+  std::printf("  plant:   exodyn::sim::Simulator (BDF, rtol %g), elastic lengths k = 1e5 N/m, "
               "%ld control steps over %g s\n",
-              exodyn::SimulationOptions{}.rtol, steps, opt.duration);
+              exodyn::sim::SimulationOptions{}.rtol, steps, opt.duration);
   std::printf("tracking error (6 angles, sampled at each control step):\n");
   std::printf("  RMS %.3e rad, max %.3e rad (bounds: RMS %.1e, max %.1e)\n", rms, max_err,
               opt.rms_error_bound, opt.max_error_bound);

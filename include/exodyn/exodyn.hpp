@@ -13,6 +13,7 @@
 #include "exodyn/mass_solve.hpp"
 #include "exodyn/matrix_form.hpp"
 #include "exodyn/model.hpp"
+#include "exodyn/names.hpp"
 #include "exodyn/rod_jacobian.hpp"
 #include "exodyn/rules.hpp"
 #include "exodyn/validate.hpp"

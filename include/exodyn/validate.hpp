@@ -7,7 +7,6 @@
 #include <charconv>
 #include <cmath>
 #include <set>
-#include <sstream>
 #include <string>
 #include <type_traits>
 #include <vector>
@@ -15,12 +14,17 @@
 #include "exodyn/data.hpp"
 #include "exodyn/mass_matrix.hpp"
 #include "exodyn/model.hpp"
+#include "exodyn/names.hpp"
 
 namespace exodyn {
 
 /// One problem found by validate(). `link` is the 0-based link index, or -1 for the model
 /// as a whole; `field` is the parameter's name as in LinkTpl and in the YAML config
 /// ("mass", "com_ratio", "parent", ..., or "links" / "gravity" at model level).
+///
+/// When a field violates a constraint, the issue says which and what was found, so that a
+/// front end can phrase it its own way without parsing `message`:
+/// message = field + " " + requirement() + ", found " + found.
 struct ModelIssue {
   enum class Kind { Range, Topology, Singular };
   int link = -1;
@@ -28,19 +32,26 @@ struct ModelIssue {
   std::string message;  ///< what is wrong, without the link's label
   std::string label;    ///< "link 2 'shank'" (1-based, with its name), empty at model level
   Kind kind = Kind::Range;  ///< a parameter's value, the topology/names, or a singular mass matrix
+  /// What the field must be: "> 0", ">= 0", "in [0, 1]", "a finite number", "finite",
+  /// "the base or an earlier link". Empty for an issue that is no violated constraint
+  /// (a duplicate name, the link count, a singular mass matrix).
+  std::string constraint;
+  std::string unit;   ///< the constraint's unit, "[kg]", ...; empty if none
+  std::string found;  ///< what was found, as text: "-1", "nan", "link 3 'foot'", "index 7"
+  bool has_value = false;  ///< the found value is a number, `value`
+  double value = 0.0;
+  int component = -1;  ///< the component of a vector field (gravity: 0, 1, 2), else -1
 
+  /// "must be > 0 [kg]" (empty if no constraint is set).
+  std::string requirement() const {
+    if (constraint.empty()) return "";
+    return "must be " + constraint + (unit.empty() ? "" : " " + unit);
+  }
   /// "link 2 'shank': mass must be > 0 [kg], found -1"
   std::string full() const { return label.empty() ? message : label + ": " + message; }
 };
 
 namespace detail {
-
-inline std::string linkLabel(int i, const std::string& name) {
-  std::ostringstream s;
-  s << "link " << (i + 1);
-  if (!name.empty()) s << " '" << name << "'";
-  return s.str();
-}
 
 /// The shortest text that reads back as the same double.
 inline std::string fmt(double v) {
@@ -86,39 +97,63 @@ std::vector<ModelIssue> validate(const ModelTpl<Scalar, N>& model) {
                 "validate() works on a double or float model; cast<>() an AD model's source");
   std::vector<ModelIssue> out;
   const int n = model.nlinks();
+  // An issue with its message; the constraint fields are left for `violated` to fill.
+  auto plain = [&](int link, const std::string& field, std::string message,
+                   ModelIssue::Kind kind) -> ModelIssue& {
+    ModelIssue issue;
+    issue.link = link;
+    issue.field = field;
+    issue.message = std::move(message);
+    issue.label = link >= 0 ? linkLabel(link, model.link(link).name) : "";
+    issue.kind = kind;
+    out.push_back(std::move(issue));
+    return out.back();
+  };
+  // A violated constraint on a field, with its message built from the parts.
+  auto violated = [&](int link, const std::string& field, std::string constraint, std::string unit,
+                      std::string found, bool has_value, double value, ModelIssue::Kind kind,
+                      int component = -1) {
+    ModelIssue& issue = plain(link, field, "", kind);
+    issue.constraint = std::move(constraint);
+    issue.unit = std::move(unit);
+    issue.found = std::move(found);
+    issue.has_value = has_value;
+    issue.value = value;
+    issue.component = component;
+    issue.message = field + " " + issue.requirement() + ", found " + issue.found;
+  };
+  auto number = [&](int link, const char* field, double v, const char* constraint,
+                    const char* unit, int component = -1) {
+    violated(link, field, constraint, unit, detail::fmt(v), true, v, ModelIssue::Kind::Range,
+             component);
+  };
   if (N != Eigen::Dynamic && n != N) {
-    out.push_back({-1, "links", "the model has " + std::to_string(n) + " links, its type fixes " +
-                                    std::to_string(N), "", ModelIssue::Kind::Topology});
+    plain(-1, "links", "the model has " + std::to_string(n) + " links, its type fixes " + std::to_string(N),
+          ModelIssue::Kind::Topology);
     return out;
   }
   if (n == 0) {
-    out.push_back({-1, "links", "the model has no links", "", ModelIssue::Kind::Topology});
+    plain(-1, "links", "the model has no links", ModelIssue::Kind::Topology);
     return out;
   }
   for (int k = 0; k < 3; ++k)
     if (!std::isfinite(double(model.gravity()[k])))
-      out.push_back({-1, "gravity", "gravity must be finite, found " +
-                                        detail::fmt(double(model.gravity()[k])), ""});
+      number(-1, "gravity", double(model.gravity()[k]), "finite", "", k);
   std::set<std::string> names;
   for (int i = 0; i < n; ++i) {
     const auto& L = model.link(i);
-    const std::string who = detail::linkLabel(i, L.name);
     if (!L.name.empty() && !names.insert(L.name).second)
-      out.push_back({i, "name", "duplicate link name '" + L.name + "'", who,
-                     ModelIssue::Kind::Topology});
+      plain(i, "name", "duplicate link name '" + L.name + "'", ModelIssue::Kind::Topology);
     if (L.parent != kBase && (L.parent < 0 || L.parent >= i))
-      out.push_back({i, "parent", "parent must be the base or an earlier link, found " +
-                                      (L.parent >= 0 && L.parent < n
-                                           ? detail::linkLabel(L.parent, model.link(L.parent).name)
-                                           : "index " + std::to_string(L.parent)),
-                      who, ModelIssue::Kind::Topology});
-    auto check = [&](const char* field, Scalar v, bool ok, const char* range, const std::string& unit) {
+      violated(i, "parent", "the base or an earlier link", "",
+               L.parent >= 0 && L.parent < n ? linkLabel(L.parent, model.link(L.parent).name)
+                                             : "index " + std::to_string(L.parent),
+               false, 0.0, ModelIssue::Kind::Topology);
+    auto check = [&](const char* field, Scalar v, bool ok, const char* range, const char* unit) {
       if (!std::isfinite(double(v)))
-        out.push_back({i, field, std::string(field) + " must be a finite number, found " +
-                                     detail::fmt(double(v)), who});
+        number(i, field, double(v), "a finite number", "");
       else if (!ok)
-        out.push_back({i, field, std::string(field) + " must be " + range + (unit.empty() ? "" : " " + unit) +
-                                     ", found " + detail::fmt(double(v)), who});
+        number(i, field, double(v), range, unit);
     };
     check("mass", L.mass, L.mass > 0, "> 0", "[kg]");
     check("inertia", L.inertia, L.inertia >= 0, ">= 0", "[kg m^2]");
@@ -133,10 +168,10 @@ std::vector<ModelIssue> validate(const ModelTpl<Scalar, N>& model) {
   bool named = false;
   for (int i = 0; i < n; ++i)
     if (!(model.muDiag(i) > 0)) {
-      out.push_back({i, "com_ratio",
-                     "com_ratio 0 with no links distal to it leaves its length without inertia: "
-                     "the mass matrix is singular in every pose",
-                     detail::linkLabel(i, model.link(i).name), ModelIssue::Kind::Singular});
+      plain(i, "com_ratio",
+            "com_ratio 0 with no links distal to it leaves its length without inertia: "
+            "the mass matrix is singular in every pose",
+            ModelIssue::Kind::Singular);
       named = true;
     }
   if (named) return out;
@@ -150,12 +185,12 @@ std::vector<ModelIssue> validate(const ModelTpl<Scalar, N>& model) {
     for (int i = 0; i < n; ++i) {
       const double w = std::abs(null[model.idxPhi(i)]) + std::abs(null[model.idxPsi(i)]) +
                        std::abs(null[model.idxLength(i)]);
-      if (w > 1e-6) involved += (involved.empty() ? "" : ", ") + detail::linkLabel(i, model.link(i).name);
+      if (w > 1e-6) involved += (involved.empty() ? "" : ", ") + linkLabel(i, model.link(i).name);
     }
-    out.push_back({-1, "links",
-                   "the mass matrix is singular in every pose (a motion of " + involved +
-                       " moves no mass: check com_ratio 0 together with inertia 0)",
-                   "", ModelIssue::Kind::Singular});
+    plain(-1, "links",
+          "the mass matrix is singular in every pose (a motion of " + involved +
+              " moves no mass: check com_ratio 0 together with inertia 0)",
+          ModelIssue::Kind::Singular);
   }
   return out;
 }

@@ -29,6 +29,8 @@ set(EXOSIM_WARNINGS
 add_library(exosim_core STATIC
   config.cpp
   config_args.cpp
+  config_keys.cpp
+  config_loader.cpp
   diagnostics.cpp
   equations.cpp
   equations_build.cpp
@@ -40,7 +42,10 @@ add_library(exosim_core STATIC
   key_path.cpp
   output_file.cpp
   output_formats.cpp
+  overrides.cpp
   schema.cpp
+  signal_reader.cpp
+  simulation_block.cpp
   symbolic.cpp
   table_csv.cpp
 )

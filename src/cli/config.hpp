@@ -11,6 +11,7 @@
 
 #include <exodyn/inputs.hpp>
 #include <exodyn/model.hpp>
+#include <exodyn/sim/options.hpp>
 
 #include "diagnostics.hpp"
 #include "key_path.hpp"
@@ -19,25 +20,6 @@ namespace exosim {
 
 /// The schema version this exosim reads (`schema_version:` in the config).
 constexpr int kSchemaVersion = 1;
-
-/// The `simulation:` block (docs/config.md), read by `exosim run` and checked by every
-/// command. The values mirror exodyn::SimulationOptions (which needs SUNDIALS, so it is not
-/// used here); defaults are those of docs/config.md.
-struct SimulationSettings {
-  enum class Method { BDF, Adams };
-  bool given = false;           ///< the config has a `simulation` block
-  bool has_t_end = false;       ///< t_end is given (required by `run`)
-  double t_end = 0.0;           ///< [s], > 0
-  double dt_out = 0.01;         ///< [s], > 0
-  Method method = Method::BDF;
-  double rtol = 1e-8;
-  double atol = 1e-10;              ///< used when atol_vector is empty
-  std::vector<double> atol_vector;  ///< one per state component (Config::stateNames())
-  double max_step = 0.0;            ///< [s]; 0: no limit
-  long max_steps = 10000000;
-  double cos_psi_margin = 1e-3;
-  double length_margin = 0.01;
-};
 
 /// Where a `table` signal's values came from (for `--print-config`, which names the file).
 struct TableSource {
@@ -60,7 +42,12 @@ struct Config {
   /// (a number: a constant; or a sine, a table, a PD motor) and the `length` mode with its
   /// delta(t). Q holds their values at t = 0 (for a PD motor, at the initial state).
   std::vector<exodyn::LinkInputs> inputs;
-  SimulationSettings simulation;
+  /// The `simulation:` block (docs/config.md), read by `exosim run` and checked by every
+  /// command: exodyn's own options (SUNDIALS-free header), the defaults of docs/config.md
+  /// where a key is not given, t_start 0. atol_vector has one entry per stateNames().
+  exodyn::sim::SimulationOptions simulation;
+  bool simulation_given = false;  ///< the config has a `simulation` block
+  bool has_t_end = false;         ///< simulation.t_end is given (required by `run`)
   /// The table signals, by the key path of the signal (`links[0].force.phi`,
   /// `links[1].force.psi.pd.reference`, `links[2].length.delta`).
   std::map<std::string, TableSource> tables;
@@ -73,6 +60,8 @@ struct Config {
   /// The state components of a simulation, in the order of docs/simulation.md 1:
   /// phi_1.., psi_1.., l_i of each elastic link, then the same d-prefixed (dphi_1, ...).
   std::vector<std::string> stateNames() const;
+  /// "link 2 'shank'" for the 0-based link i (exodyn::linkLabel with its name).
+  std::string linkLabel(int i) const;
   /// KeyPath of link i (0-based): links[i].
   static KeyPath linkPath(int i);
 };

@@ -121,11 +121,11 @@ std::string effectiveConfigYaml(const Config& cfg) {
     y += "      psi: " + torqueYaml(cfg, in.torque_psi, fp.key("psi")) + "\n";
     if (!prescribed) y += "      axial: " + signalYaml(cfg, in.axial_force, fp.key("axial")) + "\n";
   }
-  const SimulationSettings& sim = cfg.simulation;
+  const exodyn::sim::SimulationOptions& sim = cfg.simulation;
   y += "simulation:\n";
-  if (sim.has_t_end) y += "  t_end: " + num(sim.t_end) + "\n";
+  if (cfg.has_t_end) y += "  t_end: " + num(sim.t_end) + "\n";
   y += "  dt_out: " + num(sim.dt_out) + "\n";
-  y += std::string("  method: ") + (sim.method == SimulationSettings::Method::Adams ? "adams" : "bdf") + "\n";
+  y += std::string("  method: ") + (sim.method == exodyn::sim::SimulationOptions::Method::Adams ? "adams" : "bdf") + "\n";
   y += "  rtol: " + num(sim.rtol) + "\n";
   if (sim.atol_vector.empty()) {
     y += "  atol: " + num(sim.atol) + "\n";

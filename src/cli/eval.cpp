@@ -14,10 +14,6 @@ namespace {
 /// |cos psi| below this counts as vertical: psi = pi/2 in double gives 6.1e-17.
 constexpr double kVerticalCos = 1e-10;
 
-std::string linkLabel(const Config& c, int i) {
-  return "link " + std::to_string(i + 1) + " '" + c.names[static_cast<std::size_t>(i)] + "'";
-}
-
 /// The first non-finite entry of `v`, as "name[k]" / "name[r][c]", or "".
 std::string firstNonFinite(const std::string& name, const Eigen::MatrixXd& v) {
   for (Eigen::Index r = 0; r < v.rows(); ++r)
@@ -43,7 +39,7 @@ std::optional<EvalResult> evaluate(const Config& config, Diagnostics& diag) {
     if (std::abs(std::cos(psi)) < kVerticalCos) {
       const KeyPath p = Config::linkPath(i).key("initial").key("psi");
       diag.error(config.marks.find(p), p,
-                 "psi = " + shortestDecimal(psi) + " puts " + linkLabel(config, i) +
+                 "psi = " + shortestDecimal(psi) + " puts " + config.linkLabel(i) +
                      " vertical (cos psi = " + shortestDecimal(std::cos(psi)) +
                      "), where its azimuth phi is undefined and the mass matrix is singular; "
                      "start it away from psi = +-pi/2");
@@ -59,11 +55,12 @@ std::optional<EvalResult> evaluate(const Config& config, Diagnostics& diag) {
   r.qd = config.qd;
   r.Q = config.Q;
   exodyn::Data data(model);
-  r.M = exodyn::massMatrix(model, data, config.q);
-  r.coriolis = exodyn::coriolis(model, data, config.q, config.qd);
-  r.gravity = exodyn::gravity(model, data, config.q);
-  r.elastic = exodyn::elastic(model, data, config.q);
-  r.damping = exodyn::damping(model, data, config.qd);
+  exodyn::computeAllTerms(model, data, config.q, config.qd);  // the frames once, every term
+  r.M = data.M;
+  r.coriolis = data.coriolis;
+  r.gravity = data.gravity;
+  r.elastic = data.elastic;
+  r.damping = data.damping;
   r.qdd = exodyn::forwardDynamics(model, data, config.q, config.qd, config.Q);
   if (data.llt.info() != Eigen::Success) {
     diag.error(config.marks.find(links), links,

@@ -23,8 +23,8 @@ struct EvalResult {
   double kinetic_energy = 0, potential_energy = 0;
 };
 
-/// Evaluates the terms with exodyn (massMatrix, coriolis, gravity, elastic, damping,
-/// forwardDynamics, kineticEnergy, potentialEnergy). Reports into `diag`, and returns
+/// Evaluates the terms with exodyn (computeAllTerms, forwardDynamics, kineticEnergy,
+/// potentialEnergy). Reports into `diag`, and returns
 /// nullopt, when the state admits no answer: a link vertical (cos psi = 0, where the mass
 /// matrix is singular), M not positive definite, or any result not finite.
 std::optional<EvalResult> evaluate(const Config& config, Diagnostics& diag);

@@ -1,4 +1,4 @@
-// exosim run: integrates a config with exodyn::Simulator (CVODE) and writes the trajectory
+// exosim run: integrates a config with exodyn::sim::Simulator (CVODE) and writes the trajectory
 // as CSV, JSON Lines or OpenSim .sto, optionally a JSON summary, with a progress line on a
 // terminal (docs/config.md, "exosim run"). Built with exodyn::sim.
 #include <algorithm>
@@ -15,6 +15,7 @@
 #include <sys/ioctl.h>
 #include <unistd.h>
 
+#include <exodyn/names.hpp>
 #include <exodyn/sim/simulator.hpp>
 
 #include "commands.hpp"
@@ -93,24 +94,24 @@ const char* signalName(int sig) { return sig == SIGINT ? "SIGINT" : sig == SIGTE
 
 /// Column names (docs/config.md, "The columns"): t, the coordinates and rates in block
 /// order, the distal ends, the energies, the actuators.
-std::vector<std::string> trajectoryColumns(const Config& cfg, const exodyn::SimulationSystem& sys) {
+std::vector<std::string> trajectoryColumns(const Config& cfg, const exodyn::sim::SimulationSystem& sys) {
   const int n = cfg.nlinks();
   std::vector<std::string> cols{"t"};
   const std::vector<std::string> coords = cfg.coordinateNames();
   for (const std::string& c : coords) cols.push_back(c);
-  for (const std::string& c : coords) cols.push_back("d" + c);
+  for (const std::string& c : coords) cols.push_back(exodyn::rateName(c));
   for (int i = 0; i < n; ++i)
     for (const char* axis : {"x_", "y_", "z_"}) cols.push_back(axis + std::to_string(i + 1));
   for (const char* e : {"T", "V", "E", "W_in", "D"}) cols.push_back(e);
-  for (const exodyn::Actuator& a : sys.actuators()) cols.push_back(a.name);
+  for (const exodyn::sim::Actuator& a : sys.actuators()) cols.push_back(a.name);
   return cols;
 }
 
 /// The values of one sample, in the order of trajectoryColumns().
-void sampleValues(const exodyn::SimulationSample& s, std::vector<double>& v) {
+void sampleValues(const exodyn::sim::SimulationSample& s, std::vector<double>& v) {
   v.clear();
   v.push_back(s.t);
-  const exodyn::SimulationSystem& sys = s.system;
+  const exodyn::sim::SimulationSystem& sys = s.system;
   for (Eigen::Index k = 0; k < sys.q().size(); ++k) v.push_back(sys.q()[k]);
   for (Eigen::Index k = 0; k < sys.qd().size(); ++k) v.push_back(sys.qd()[k]);
   const auto& distal = s.system.data().distal;
@@ -185,18 +186,18 @@ class ProgressLine {
 
 std::string jsonNumberOrNull(double v) { return std::isfinite(v) ? JsonWriter::number(v) : "null"; }
 
-const char* statusName(exodyn::SimulationStatus s) {
+const char* statusName(exodyn::sim::SimulationStatus s) {
   switch (s) {
-    case exodyn::SimulationStatus::Completed: return "completed";
-    case exodyn::SimulationStatus::Singular: return "singular";
-    case exodyn::SimulationStatus::Failed: return "failed";
-    case exodyn::SimulationStatus::Stopped: return "stopped";
+    case exodyn::sim::SimulationStatus::Completed: return "completed";
+    case exodyn::sim::SimulationStatus::Singular: return "singular";
+    case exodyn::sim::SimulationStatus::Failed: return "failed";
+    case exodyn::sim::SimulationStatus::Stopped: return "stopped";
   }
   return "unknown";
 }
 
-std::string summaryJson(const exodyn::SimulationResult& r, long rows) {
-  const exodyn::SimulationStats& st = r.stats;
+std::string summaryJson(const exodyn::sim::SimulationResult& r, long rows) {
+  const exodyn::sim::SimulationStats& st = r.stats;
   JsonObject stats;
   const std::pair<const char*, long> counters[] = {
       {"steps", st.steps},
@@ -246,23 +247,6 @@ struct RunArgs {
   bool quiet = false;
 };
 
-exodyn::SimulationOptions optionsOf(const SimulationSettings& s) {
-  exodyn::SimulationOptions o;
-  o.t_start = 0.0;
-  o.t_end = s.t_end;
-  o.dt_out = s.dt_out;
-  o.method = s.method == SimulationSettings::Method::Adams ? exodyn::SimulationOptions::Method::Adams
-                                                          : exodyn::SimulationOptions::Method::BDF;
-  o.rtol = s.rtol;
-  o.atol = s.atol;
-  o.atol_vector = s.atol_vector;
-  o.max_step = s.max_step;
-  o.max_steps = s.max_steps;
-  o.cos_psi_margin = s.cos_psi_margin;
-  o.length_margin = s.length_margin;
-  return o;
-}
-
 int runRun(const RunArgs& args) {
   int load_rc = kExitOk;
   const std::optional<Config> loaded = loadConfigArgs(args.config, &load_rc);
@@ -271,10 +255,10 @@ int runRun(const RunArgs& args) {
   const std::string& source = cfg.source;
   if (args.config.print_config) return writeStdout(effectiveConfigYaml(cfg));
   std::string error;
-  if (!cfg.simulation.has_t_end) {
+  if (!cfg.has_t_end) {
     Diagnostics diag(source);
     const KeyPath sim = KeyPath().key("simulation");
-    if (cfg.simulation.given)
+    if (cfg.simulation_given)
       diag.error(cfg.marks.find(sim), sim.key("t_end"),
                  "missing required key 't_end' (the end time [s], which exosim run needs)");
     else
@@ -317,9 +301,9 @@ int runRun(const RunArgs& args) {
     rememberTemp(1, summary.tempPath());
   }
 
-  exodyn::SimulationOptions sim_options = optionsOf(cfg.simulation);
+  exodyn::sim::SimulationOptions sim_options = cfg.simulation;
   sim_options.stop_flag = &g_signal;
-  exodyn::Simulator sim(cfg.model, cfg.inputs, sim_options);
+  exodyn::sim::Simulator sim(cfg.model, cfg.inputs, sim_options);
   const std::unique_ptr<TrajectoryWriter> writer =
       makeTrajectoryWriter(*format, trajectoryColumns(cfg, sim.system()));
   std::string text;
@@ -330,7 +314,7 @@ int runRun(const RunArgs& args) {
   std::vector<double> values;
   bool have_last = false;
   double last_t = 0.0;
-  const exodyn::SimulationResult res = sim.run(cfg.q, cfg.qd, [&](const exodyn::SimulationSample& s) {
+  const exodyn::sim::SimulationResult res = sim.run(cfg.q, cfg.qd, [&](const exodyn::sim::SimulationSample& s) {
     if (g_signal != 0 || out.failed()) return false;
     if (have_last && !(s.t > last_t)) return true;  // a failure at an output time: no repeat
     sampleValues(s, values);
@@ -355,9 +339,9 @@ int runRun(const RunArgs& args) {
     std::cerr << "exosim: " << error << '\n';
     return kExitIo;
   }
-  exodyn::SimulationResult reported = res;
+  exodyn::sim::SimulationResult reported = res;
   const int sig = g_signal;
-  if (res.status == exodyn::SimulationStatus::Stopped && sig != 0)
+  if (res.status == exodyn::sim::SimulationStatus::Stopped && sig != 0)
     reported.message = std::string("interrupted by ") + signalName(sig) + " at t = " +
                        shortestDecimal(res.t_final) + " s";
   if (!args.summary.empty()) summary.write(summaryJson(reported, rows));
@@ -374,14 +358,14 @@ int runRun(const RunArgs& args) {
   // The notes after a message say what was kept; --quiet leaves them out.
   const std::string where = out.isStdout() ? std::string("standard output") : "'" + out.path() + "'";
   switch (res.status) {
-    case exodyn::SimulationStatus::Completed: return kExitOk;
-    case exodyn::SimulationStatus::Stopped:
+    case exodyn::sim::SimulationStatus::Completed: return kExitOk;
+    case exodyn::sim::SimulationStatus::Stopped:
       std::cerr << "exosim: " << reported.message;
       if (!args.quiet) std::cerr << "; " << rows << " rows written to " << where;
       std::cerr << '\n';
       return 128 + (sig != 0 ? sig : SIGINT);
-    case exodyn::SimulationStatus::Singular:
-    case exodyn::SimulationStatus::Failed:
+    case exodyn::sim::SimulationStatus::Singular:
+    case exodyn::sim::SimulationStatus::Failed:
       break;
   }
   std::cerr << "exosim: simulation failed at t = " << shortestDecimal(res.t_final) << " s: " << res.message

@@ -1,10 +1,14 @@
 #include "schema.hpp"
 
+#include <yaml-cpp/eventhandler.h>
+
 #include <algorithm>
 #include <cctype>
 #include <charconv>
+#include <cmath>
 #include <stdexcept>
 #include <limits>
+#include <sstream>
 #include <system_error>
 
 
@@ -21,6 +25,23 @@ SourceMark markOf(const YAML::Node& node) {
 }
 
 namespace {
+
+/// Records where each YAML document starts, building nothing.
+class DocumentStarts : public YAML::EventHandler {
+ public:
+  std::vector<YAML::Mark> starts;
+  void OnDocumentStart(const YAML::Mark& mark) override { starts.push_back(mark); }
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnAlias(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnScalar(const YAML::Mark&, const std::string&, YAML::anchor_t, const std::string&) override {}
+  void OnSequenceStart(const YAML::Mark&, const std::string&, YAML::anchor_t,
+                       YAML::EmitterStyle::value) override {}
+  void OnSequenceEnd() override {}
+  void OnMapStart(const YAML::Mark&, const std::string&, YAML::anchor_t,
+                  YAML::EmitterStyle::value) override {}
+  void OnMapEnd() override {}
+};
 
 const char* const kStrTag = "tag:yaml.org,2002:str";
 
@@ -212,6 +233,37 @@ std::optional<double> readNumber(ReadContext& ctx, const YAML::Node& node, const
 
 std::optional<double> readNumber(ReadContext& ctx, const MapReader& map, const std::string& key) {
   return readNumber(ctx, map.value(key), map.path(key), map.valueMark(key), map.spec(key).unit);
+}
+
+std::vector<YAML::Mark> documentStarts(const std::string& text, bool* stuck) {
+  std::istringstream in(text);
+  YAML::Parser parser(in);
+  DocumentStarts d;
+  *stuck = false;
+  while (d.starts.size() < 2 && parser.HandleNextDocument(d)) {
+    if (d.starts.size() == 2 && d.starts[1].pos == d.starts[0].pos) {
+      *stuck = true;
+      d.starts.pop_back();
+      break;
+    }
+  }
+  return d.starts;
+}
+
+std::optional<double> readFiniteNumber(ReadContext& ctx, const YAML::Node& node, const KeyPath& path,
+                                       SourceMark mark, const char* unit) {
+  const auto v = readNumber(ctx, node, path, mark, unit);
+  if (!v) return std::nullopt;
+  if (!std::isfinite(*v)) {
+    ctx.diag.error(mark, path, "must be a finite number, found " + node.Scalar());
+    return std::nullopt;
+  }
+  return v;
+}
+
+std::optional<double> readFiniteNumber(ReadContext& ctx, const MapReader& map, const std::string& key,
+                                       const char* unit) {
+  return readFiniteNumber(ctx, map.value(key), map.path(key), map.valueMark(key), unit);
 }
 
 std::optional<long> readInteger(ReadContext& ctx, const YAML::Node& node, const KeyPath& path,

@@ -28,7 +28,7 @@ struct KeySpec {
 using KeyTable = std::vector<KeySpec>;
 
 /// The key tables of the config, in the order the docs and `template` list them.
-/// To add a key: add it to its table here (config.cpp) and read it in the loader.
+/// To add a key: add it to its table (config_keys.cpp) and read it in the loader.
 const KeyTable& rootKeys();
 const KeyTable& linkKeys();
 const KeyTable& initialKeys();
@@ -104,6 +104,13 @@ std::optional<double> readNumber(ReadContext& ctx, const YAML::Node& node, const
 /// The number of `key` of a map (which must have it).
 std::optional<double> readNumber(ReadContext& ctx, const MapReader& map, const std::string& key);
 
+/// A number that must be finite: reports "must be a finite number, found .nan" otherwise.
+std::optional<double> readFiniteNumber(ReadContext& ctx, const YAML::Node& node, const KeyPath& path,
+                                       SourceMark mark, const char* unit);
+/// The finite number of `key` of a map (which must have it); `unit` as shown in messages.
+std::optional<double> readFiniteNumber(ReadContext& ctx, const MapReader& map, const std::string& key,
+                                       const char* unit);
+
 /// Reads an integer (schema_version).
 std::optional<long> readInteger(ReadContext& ctx, const YAML::Node& node, const KeyPath& path,
                                 SourceMark mark);
@@ -116,6 +123,12 @@ std::optional<bool> readBool(ReadContext& ctx, const YAML::Node& node, const Key
 std::optional<std::string> readChoice(ReadContext& ctx, const YAML::Node& node,
                                       const KeyPath& path, SourceMark mark,
                                       const std::vector<std::string>& choices);
+
+/// The start marks of the first two documents of `text` (fewer if it has fewer). Throws
+/// YAML::Exception on a syntax error. Sets `stuck` if the parser makes no progress: on a
+/// stray ',' yaml-cpp 0.7 returns the same empty document forever, and YAML::LoadAll then
+/// allocates until memory runs out (jbeder/yaml-cpp#1040, fixed upstream after 0.8).
+std::vector<YAML::Mark> documentStarts(const std::string& text, bool* stuck);
 
 /// Reads a scalar as text (names). Reports a map, sequence or null.
 std::optional<std::string> readText(ReadContext& ctx, const YAML::Node& node,

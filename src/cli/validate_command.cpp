@@ -56,10 +56,6 @@ bool prescribed(const Config& c, int i) {
   return c.inputs[static_cast<std::size_t>(i)].length_mode == exodyn::LengthMode::Prescribed;
 }
 
-std::string linkLabel(const Config& c, int i) {
-  return "link " + std::to_string(i + 1) + " '" + c.names[static_cast<std::size_t>(i)] + "'";
-}
-
 std::string parentName(const Config& c, int i) {
   const int p = c.model.parent(i);
   return p == exodyn::kBase ? "base" : c.names[static_cast<std::size_t>(p)];
@@ -91,7 +87,7 @@ Summary summarize(const Config& cfg, const EvalResult& ev) {
     if (dt > f.period() / 2)
       s.warnings.push_back(
           "simulation.dt_out = " + shortestDecimal(dt) + " s is more than half the fastest axial period " +
-          g6(f.period()) + " s (" + linkLabel(cfg, f.link) +
+          g6(f.period()) + " s (" + cfg.linkLabel(f.link) +
           "): the CSV rows alias that oscillation; dt_out <= " + g6(f.period() / 10) +
           " s resolves it with 10 rows a period");
   }
@@ -172,16 +168,15 @@ std::string text(const Summary& s) {
 
   out += "coordinates (block order):\n";
   rows.clear();
-  const char* const kinds[3] = {"phi", "psi", "l"};
-  for (int b = 0; b < 3; ++b)
-    for (int i = 0; i < n; ++i) {
-      std::string status = "free";
-      if (b == 2)
-        status = prescribed(cfg, i) ? "prescribed: rest_length + delta(t)"
-                                    : "free: elastic (spring k, damper c)";
-      rows.push_back({std::string(kinds[b]) + "_" + std::to_string(i + 1),
-                      cfg.names[static_cast<std::size_t>(i)], status});
-    }
+  const std::vector<std::string> coordinates = cfg.coordinateNames();
+  for (int k = 0; k < 3 * n; ++k) {
+    const int i = k % n;
+    std::string status = "free";
+    if (k >= 2 * n)
+      status = prescribed(cfg, i) ? "prescribed: rest_length + delta(t)"
+                                  : "free: elastic (spring k, damper c)";
+    rows.push_back({coordinates[static_cast<std::size_t>(k)], cfg.names[static_cast<std::size_t>(i)], status});
+  }
   out += table(rows, "  ");
   const std::vector<std::string> state = cfg.stateNames();
   out += "state integrated by exosim run (" + std::to_string(state.size()) +
@@ -205,17 +200,17 @@ std::string text(const Summary& s) {
   }
   out += "\n";
 
-  const SimulationSettings& sim = cfg.simulation;
+  const exodyn::sim::SimulationOptions& sim = cfg.simulation;
   out += "simulation: ";
-  if (!sim.given) out += "no block (exosim run needs simulation.t_end); defaults: ";
-  if (sim.has_t_end) out += "t_end " + shortestDecimal(sim.t_end) + " s, ";
+  if (!cfg.simulation_given) out += "no block (exosim run needs simulation.t_end); defaults: ";
+  if (cfg.has_t_end) out += "t_end " + shortestDecimal(sim.t_end) + " s, ";
   out += "dt_out " + shortestDecimal(sim.dt_out) + " s, " +
-         (sim.method == SimulationSettings::Method::Adams ? "adams" : "bdf") + ", rtol " +
+         (sim.method == exodyn::sim::SimulationOptions::Method::Adams ? "adams" : "bdf") + ", rtol " +
          shortestDecimal(sim.rtol) + ", max_step " +
          (sim.max_step > 0 ? shortestDecimal(sim.max_step) + " s" : std::string("0 (no limit)")) + "\n";
   if (s.fastest >= 0) {
     const AxialMode& f = s.modes[static_cast<std::size_t>(s.fastest)];
-    out += "  fastest axial period " + g6(f.period()) + " s (" + linkLabel(cfg, f.link) + "): " +
+    out += "  fastest axial period " + g6(f.period()) + " s (" + cfg.linkLabel(f.link) + "): " +
            g6(f.period() / sim.dt_out) + " output rows a period";
     if (sim.max_step > 0) out += ", max_step = " + g6(sim.max_step / f.period()) + " of it";
     out += "\n";
@@ -269,7 +264,7 @@ std::string json(const Summary& s) {
   std::string parent_numbers = "[";
   for (int i = 0; i < n; ++i) parent_numbers += (i ? ", " : "") + std::to_string(m.parent(i) + 1);
   parent_numbers += "]";
-  const SimulationSettings& sim = cfg.simulation;
+  const exodyn::sim::SimulationOptions& sim = cfg.simulation;
   const auto& g = m.gravity();
   JsonObject o;
   o.add("valid", "true")
@@ -289,7 +284,7 @@ std::string json(const Summary& s) {
                           : "null")
       .add("dt_out", JsonWriter::number(sim.dt_out))
       .add("max_step", JsonWriter::number(sim.max_step))
-      .add("t_end", sim.has_t_end ? JsonWriter::number(sim.t_end) : "null")
+      .add("t_end", cfg.has_t_end ? JsonWriter::number(sim.t_end) : "null")
       .add("warnings", JsonWriter::array(s.warnings));
   return o.str();
 }

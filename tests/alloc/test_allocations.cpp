@@ -111,7 +111,7 @@ TEST_CASE("no allocation in the simulator's right-hand side after setup", "[allo
   in[4].length_mode = exodyn::LengthMode::Prescribed;
   in[4].delta_length = exodyn::Signal::sine(0.0, 0.02, 3.0, 0.0);
   for (bool dense : {false, true}) {
-    exodyn::SimulationSystem sys(model, in);
+    exodyn::sim::SimulationSystem sys(model, in);
     sys.useDense(dense);
     const auto s = exotest::randomState(model, 4);
     std::vector<double> y(static_cast<std::size_t>(sys.nstate())), yd(y.size());

@@ -53,7 +53,7 @@ TEST_CASE("--set replaces values, adds missing map keys, turns a null into a map
   const exosim::Config& c = *r.config;
   CHECK(c.model.link(0).mass == 2.5);  // the later --set wins
   CHECK(c.q[c.model.idxPsi(1)] == 0.3);
-  CHECK(c.simulation.has_t_end);
+  CHECK(c.has_t_end);
   CHECK(c.simulation.t_end == 2.0);
   CHECK(c.model.gravity()[2] == -1.62);
   // Marks of --set values point at the argument: column 22 is the value in
@@ -316,7 +316,7 @@ simulation: {t_end: 0.3, dt_out: 0.003, method: adams, atol: [1, 2, 3, 4, 5, 6, 
     CHECK(sameBits(x.qd[k], y.qd[k]));
     CHECK(sameBits(x.Q[k], y.Q[k]));
   }
-  const exosim::SimulationSettings &s = x.simulation, &t = y.simulation;
+  const exodyn::sim::SimulationOptions &s = x.simulation, &t = y.simulation;
   CHECK(s.t_end == t.t_end);
   CHECK(s.dt_out == t.dt_out);
   CHECK(s.method == t.method);

@@ -351,23 +351,23 @@ simulation: {t_end: 4, method: adams, atol: [1, 2, 3, 4, 5, 6, 7, 8, 9, 10]}
   CHECK(c.qd[m.idxLength(1)] == 0.01 * 5 * std::cos(-0.6));
   CHECK(b.torque_phi.signal.offset == 2.5);
   // The simulation block; the state names follow docs/simulation.md 1.
-  CHECK(c.simulation.given);
-  CHECK(c.simulation.has_t_end);
+  CHECK(c.simulation_given);
+  CHECK(c.has_t_end);
   CHECK(c.simulation.t_end == 4.0);
   CHECK(c.simulation.dt_out == 0.01);
-  CHECK(c.simulation.method == exosim::SimulationSettings::Method::Adams);
+  CHECK(c.simulation.method == exodyn::sim::SimulationOptions::Method::Adams);
   CHECK(c.simulation.atol_vector.size() == 10);
   CHECK(c.stateNames() == std::vector<std::string>{"phi_1", "phi_2", "psi_1", "psi_2", "l_1", "dphi_1",
                                                    "dphi_2", "dpsi_1", "dpsi_2", "dl_1"});
 }
 
-TEST_CASE("simulation defaults are those of docs/config.md, and of exodyn::SimulationOptions") {
+TEST_CASE("simulation defaults are those of docs/config.md, and of exodyn::sim::SimulationOptions") {
   const exosim::Config c = load("links:\n  - {mass: 1, inertia: 0.1, com_ratio: 0.5, rest_length: 1}\n");
-  const exosim::SimulationSettings& s = c.simulation;
-  CHECK_FALSE(s.given);
-  CHECK_FALSE(s.has_t_end);
+  const exodyn::sim::SimulationOptions& s = c.simulation;
+  CHECK_FALSE(c.simulation_given);
+  CHECK_FALSE(c.has_t_end);
   CHECK(s.dt_out == 0.01);
-  CHECK(s.method == exosim::SimulationSettings::Method::BDF);
+  CHECK(s.method == exodyn::sim::SimulationOptions::Method::BDF);
   CHECK(s.rtol == 1e-8);
   CHECK(s.atol == 1e-10);
   CHECK(s.atol_vector.empty());

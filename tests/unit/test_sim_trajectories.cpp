@@ -67,17 +67,17 @@ TEST_CASE("trajectories: CVODE matches DOP853 references to 1e-7 at every sample
       model.setGravity(exotest::vec(c["g"]));
       REQUIRE(exodyn::validate(model).empty());
 
-      exodyn::SimulationOptions o;
+      exodyn::sim::SimulationOptions o;
       o.t_end = c["t_end"].as<double>();
       o.dt_out = c["dt_out"].as<double>();
       o.rtol = 1e-12;
       o.atol = 1e-13;
-      exodyn::Simulator sim(model, inputs, o);
+      exodyn::sim::Simulator sim(model, inputs, o);
       const auto S = c["samples"];
       const auto n_samples = S["t"].size();
       std::size_t k = 0;
       double worst_q = 0, worst_qd = 0, worst_F = 0, worst_E = 0;
-      const auto r = sim.run(exotest::vec(c["q0"]), exotest::vec(c["qd0"]), [&](const exodyn::SimulationSample& s) {
+      const auto r = sim.run(exotest::vec(c["q0"]), exotest::vec(c["qd0"]), [&](const exodyn::sim::SimulationSample& s) {
         REQUIRE(k < n_samples);
         CHECK(s.t == Approx(S["t"][k].as<double>()).margin(1e-12));
         const Eigen::VectorXd q = exotest::vec(S["q"][k]), qd = exotest::vec(S["qd"][k]);
@@ -88,7 +88,7 @@ TEST_CASE("trajectories: CVODE matches DOP853 references to 1e-7 at every sample
         const auto& acts = s.system.actuators();
         Eigen::Index j = 0;
         for (std::size_t a = 0; a < acts.size(); ++a)
-          if (acts[a].kind == exodyn::Actuator::Kind::PrescribedLength) {
+          if (acts[a].kind == exodyn::sim::Actuator::Kind::PrescribedLength) {
             REQUIRE(j < F.size());
             worst_F = std::max(worst_F, std::abs(s.system.actuatorForces()[static_cast<Eigen::Index>(a)] - F[j]) /
                                             std::max(1.0, std::abs(F[j])));

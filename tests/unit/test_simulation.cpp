@@ -15,8 +15,8 @@
 using exodyn::LengthMode;
 using exotest::closeRel;
 using exodyn::Signal;
-using exodyn::SimulationOptions;
-using exodyn::SimulationStatus;
+using exodyn::sim::SimulationOptions;
+using exodyn::sim::SimulationStatus;
 using exodyn::Torque;
 
 namespace {
@@ -78,9 +78,9 @@ TEST_CASE("free undamped motion conserves energy to 1e-9 over 10 s", "[simulatio
     o.method = method;
     o.rtol = 1e-13;
     o.atol = 1e-13;
-    exodyn::Simulator sim(m, std::vector<exodyn::LinkInputs>(3), o);
+    exodyn::sim::Simulator sim(m, std::vector<exodyn::LinkInputs>(3), o);
     double E0 = std::numeric_limits<double>::quiet_NaN(), worst = 0.0;
-    const auto r = sim.run(s.q, s.qd, [&](const exodyn::SimulationSample& x) {
+    const auto r = sim.run(s.q, s.qd, [&](const exodyn::sim::SimulationSample& x) {
       if (std::isnan(E0)) E0 = x.E;
       worst = std::max(worst, std::abs(x.E - E0));
       return true;
@@ -117,12 +117,12 @@ TEST_CASE("angular momentum about the axis of gravity is conserved without input
     o.method = SimulationOptions::Method::Adams;
     o.rtol = 1e-12;
     o.atol = 1e-12;
-    exodyn::Simulator sim(m, std::vector<exodyn::LinkInputs>(parents.size()), o);
+    exodyn::sim::Simulator sim(m, std::vector<exodyn::LinkInputs>(parents.size()), o);
     const double L0 = angularMomentumAbout(axis, m, d, s.q, s.qd);
     REQUIRE(std::abs(L0) > 1e-2);  // a case that can fail
     const double Ly0 = angularMomentumAbout(Eigen::Vector3d::UnitY(), m, d, s.q, s.qd);
     double worst = 0.0, min_cos_psi = 1.0, change_y = 0.0;
-    const auto r = sim.run(s.q, s.qd, [&](const exodyn::SimulationSample& x) {
+    const auto r = sim.run(s.q, s.qd, [&](const exodyn::sim::SimulationSample& x) {
       worst = std::max(worst, std::abs(angularMomentumAbout(axis, m, d, x.system.q(), x.system.qd()) - L0));
       change_y = std::max(change_y, std::abs(angularMomentumAbout(Eigen::Vector3d::UnitY(), m, d,
                                                                   x.system.q(), x.system.qd()) - Ly0));
@@ -153,9 +153,9 @@ TEST_CASE("forced and damped runs close the energy balance", "[simulation][physi
     o.t_end = 3.0;
     o.rtol = rtol;
     o.atol = rtol * 1e-2;
-    exodyn::Simulator sim(m, in, o);
+    exodyn::sim::Simulator sim(m, in, o);
     double E_scale = 0.0;
-    const auto r = sim.run(s.q, s.qd, [&](const exodyn::SimulationSample& x) {
+    const auto r = sim.run(s.q, s.qd, [&](const exodyn::sim::SimulationSample& x) {
       E_scale = std::max({E_scale, std::abs(x.T), std::abs(x.V), std::abs(x.work_in)});
       return true;
     });
@@ -181,11 +181,11 @@ TEST_CASE("prescribed lengths follow l0 + dl(t) exactly", "[simulation]") {
   in[1].delta_length = Signal::sine(0.0, 0.02, 7.0, 0.5);
   SimulationOptions o;
   o.t_end = 1.0;
-  exodyn::Simulator sim(m, in, o);
+  exodyn::sim::Simulator sim(m, in, o);
   CHECK(sim.system().nfree() == 5);
   const auto s = gentle(m, 14);
   int samples = 0;
-  const auto r = sim.run(s.q, s.qd, [&](const exodyn::SimulationSample& x) {
+  const auto r = sim.run(s.q, s.qd, [&](const exodyn::sim::SimulationSample& x) {
     const double l = m.link(1).rest_length + 0.02 * std::sin(7.0 * x.t + 0.5);
     CHECK(x.system.q()[m.idxLength(1)] == Approx(l).epsilon(1e-15));
     CHECK(x.system.qd()[m.idxLength(1)] == Approx(0.14 * std::cos(7.0 * x.t + 0.5)).margin(1e-15));
@@ -215,12 +215,12 @@ TEST_CASE("parametric resonance of a pendulum with a periodically changing lengt
     o.dt_out = 0.01;
     o.rtol = 1e-9;
     o.atol = 1e-12;
-    exodyn::Simulator sim(m, in, o);
+    exodyn::sim::Simulator sim(m, in, o);
     Eigen::VectorXd q(3), qd(3);
     q << M_PI, 0.01, l0;
     qd.setZero();
     double first = 0.0, biggest = 0.0, planar = 0.0;
-    const auto r = sim.run(q, qd, [&](const exodyn::SimulationSample& x) {
+    const auto r = sim.run(q, qd, [&](const exodyn::sim::SimulationSample& x) {
       const double a = std::abs(x.system.q()[1]);
       if (x.t < 2 * M_PI / w0) first = std::max(first, a);
       biggest = std::max(biggest, a);
@@ -245,12 +245,12 @@ TEST_CASE("a link reaching the pole of the angle chart stops the run with a clea
   exodyn::Data d(m);
   SimulationOptions o;
   o.t_end = 5.0;
-  exodyn::Simulator sim(m, std::vector<exodyn::LinkInputs>(1), o);
+  exodyn::sim::Simulator sim(m, std::vector<exodyn::LinkInputs>(1), o);
   Eigen::VectorXd q(3), qd(3);
   q << 0.3, -1.2, 0.8;  // falls towards ψ = −π/2, hanging straight down along g
   qd.setZero();
   double last_t = -1;
-  const auto r = sim.run(q, qd, [&](const exodyn::SimulationSample& x) {
+  const auto r = sim.run(q, qd, [&](const exodyn::sim::SimulationSample& x) {
     last_t = x.t;
     return true;
   });
@@ -266,7 +266,7 @@ TEST_CASE("a link reaching the pole of the angle chart stops the run with a clea
 TEST_CASE("a start on the pole is refused", "[simulation][errors]") {
   exodyn::Model m;
   m.addLink(exotest::makeLink("leg", exodyn::kBase, 5.0, 0.1, 0.5, 0.8));
-  exodyn::Simulator sim(m, std::vector<exodyn::LinkInputs>(1), SimulationOptions());
+  exodyn::sim::Simulator sim(m, std::vector<exodyn::LinkInputs>(1), SimulationOptions());
   Eigen::VectorXd q(3), qd = Eigen::VectorXd::Zero(3);
   q << 0.0, -M_PI / 2, 0.8;
   const auto r = sim.run(q, qd, nullptr);
@@ -283,11 +283,11 @@ TEST_CASE("non-finite values stop the run with CVODE's flag and the component", 
   in[0].torque_psi = Torque::open(Signal::sine(0.0, std::numeric_limits<double>::max(), 10.0, 0.0));
   SimulationOptions o;
   o.t_end = 1.0;
-  exodyn::Simulator sim(m, in, o);
+  exodyn::sim::Simulator sim(m, in, o);
   Eigen::VectorXd q(3), qd = Eigen::VectorXd::Zero(3);
   q << 0.0, 0.3, 0.5;
   int rows = 0;
-  const auto r = sim.run(q, qd, [&](const exodyn::SimulationSample&) {
+  const auto r = sim.run(q, qd, [&](const exodyn::sim::SimulationSample&) {
     ++rows;
     return true;
   });
@@ -304,10 +304,10 @@ TEST_CASE("the step budget and impossible tolerances fail cleanly", "[simulation
     SimulationOptions o;
     o.t_end = 10.0;
     o.max_steps = 50;
-    exodyn::Simulator sim(m, std::vector<exodyn::LinkInputs>(2), o);
+    exodyn::sim::Simulator sim(m, std::vector<exodyn::LinkInputs>(2), o);
     std::vector<double> times;
     Eigen::VectorXd last_q;
-    const auto r = sim.run(s.q, s.qd, [&](const exodyn::SimulationSample& x) {
+    const auto r = sim.run(s.q, s.qd, [&](const exodyn::sim::SimulationSample& x) {
       times.push_back(x.t);
       last_q = x.system.q();
       return true;
@@ -334,7 +334,7 @@ TEST_CASE("the step budget and impossible tolerances fail cleanly", "[simulation
     o.atol = 1e-6;
     o.max_steps = 20000;
     auto stiff = undamped({-1, 0}, 15, 1e12);
-    exodyn::Simulator sim(stiff, std::vector<exodyn::LinkInputs>(2), o);
+    exodyn::sim::Simulator sim(stiff, std::vector<exodyn::LinkInputs>(2), o);
     const auto r = sim.run(s.q, s.qd, nullptr);
     CHECK(r.status == SimulationStatus::Failed);
     CHECK(r.flag_name.rfind("CV_", 0) == 0);
@@ -346,9 +346,9 @@ TEST_CASE("the step budget and impossible tolerances fail cleanly", "[simulation
     o.dt_out = 5.0;  // samples at 0, 5, 10 only
     volatile std::sig_atomic_t flag = 0;
     o.stop_flag = &flag;
-    exodyn::Simulator sim(m, std::vector<exodyn::LinkInputs>(2), o);
+    exodyn::sim::Simulator sim(m, std::vector<exodyn::LinkInputs>(2), o);
     int samples = 0;
-    const auto r = sim.run(s.q, s.qd, [&](const exodyn::SimulationSample&) {
+    const auto r = sim.run(s.q, s.qd, [&](const exodyn::sim::SimulationSample&) {
       ++samples;
       flag = 1;  // as a signal handler would, right after the first sample
       return true;
@@ -361,7 +361,7 @@ TEST_CASE("the step budget and impossible tolerances fail cleanly", "[simulation
   SECTION("BDF handles k = 1e6") {
     SimulationOptions o;
     o.t_end = 1.0;
-    exodyn::Simulator sim(m, std::vector<exodyn::LinkInputs>(2), o);
+    exodyn::sim::Simulator sim(m, std::vector<exodyn::LinkInputs>(2), o);
     const auto r = sim.run(s.q, s.qd, nullptr);
     CHECK(r.ok());
     CHECK(r.stats.jac_evals > 0);
@@ -369,7 +369,7 @@ TEST_CASE("the step budget and impossible tolerances fail cleanly", "[simulation
   SECTION("bad options") {
     SimulationOptions o;
     o.atol_vector = {1e-8};
-    exodyn::Simulator sim(m, std::vector<exodyn::LinkInputs>(2), o);
+    exodyn::sim::Simulator sim(m, std::vector<exodyn::LinkInputs>(2), o);
     const auto r = sim.run(s.q, s.qd, nullptr);
     CHECK(r.flag_name == "BAD_INPUT");
     CHECK_THAT(r.message, Catch::Contains("atol: expected 12 entries"));
@@ -485,7 +485,7 @@ TEST_CASE("the O(n) and the dense right-hand sides agree, with and without presc
           in[i].delta_length = Signal::sine(0.0, 0.01, 5.0, 0.1 * double(i));
         }
       }
-      exodyn::SimulationSystem fast(m, in), dense(m, in);
+      exodyn::sim::SimulationSystem fast(m, in), dense(m, in);
       dense.useDense(true);
       const auto s = exotest::randomState(m, 22);
       std::vector<double> y(static_cast<std::size_t>(fast.nstate())), a(y.size()), b(y.size());

@@ -1,7 +1,13 @@
 // exodyn::validate: every kind of model problem is reported with its link and field.
 #include <catch2/catch.hpp>
 
+#include <cmath>
 #include <limits>
+#include <string>
+#include <vector>
+
+#include <exodyn/names.hpp>
+#include <exodyn/validate.hpp>
 
 #include "test_support.hpp"
 
@@ -79,4 +85,68 @@ TEST_CASE("validate: a mass matrix singular in every pose", "[validate]") {
     m.addLink(makeLink("b", 0, 1, 0.01, 1.0, 0.5));
     CHECK(exodyn::validate(m).empty());
   }
+}
+
+TEST_CASE("validate: each issue says which constraint it violates and what it found", "[validate]") {
+  exodyn::Model m;
+  m.addLink(makeLink("thigh", exodyn::kBase, -1.0, 0.1, 1.5, 0.45));
+  m.addLink(makeLink("shank", 5, std::numeric_limits<double>::quiet_NaN(), 0.1, 0.5, 0.4));
+  m.setGravity(Eigen::Vector3d(0, 0, std::numeric_limits<double>::infinity()));
+  const auto issues = exodyn::validate(m);
+  auto find = [&](int link, const std::string& field) -> const exodyn::ModelIssue& {
+    for (const auto& is : issues)
+      if (is.link == link && is.field == field) return is;
+    FAIL("no issue for link " << link << " " << field);
+    return issues.front();
+  };
+  const exodyn::ModelIssue& mass = find(0, "mass");
+  CHECK(mass.kind == exodyn::ModelIssue::Kind::Range);
+  CHECK(mass.constraint == "> 0");
+  CHECK(mass.unit == "[kg]");
+  CHECK(mass.has_value);
+  CHECK(mass.value == -1.0);
+  CHECK(mass.found == "-1");
+  CHECK(mass.requirement() == "must be > 0 [kg]");
+  CHECK(mass.message == "mass " + mass.requirement() + ", found " + mass.found);
+  const exodyn::ModelIssue& ratio = find(0, "com_ratio");
+  CHECK(ratio.constraint == "in [0, 1]");
+  CHECK(ratio.unit.empty());
+  CHECK(ratio.value == 1.5);
+  const exodyn::ModelIssue& nan = find(1, "mass");
+  CHECK(nan.constraint == "a finite number");
+  CHECK(nan.has_value);
+  CHECK(std::isnan(nan.value));
+  const exodyn::ModelIssue& parent = find(1, "parent");
+  CHECK(parent.kind == exodyn::ModelIssue::Kind::Topology);
+  CHECK(parent.constraint == "the base or an earlier link");
+  CHECK_FALSE(parent.has_value);
+  CHECK(parent.found == "index 5");
+  const exodyn::ModelIssue& g = find(-1, "gravity");
+  CHECK(g.constraint == "finite");
+  CHECK(g.component == 2);
+  CHECK(g.label.empty());
+  CHECK(g.message == "gravity must be finite, found inf");
+  // Issues that are no violated constraint have none.
+  exodyn::Model s;
+  s.addLink(makeLink("thigh", exodyn::kBase, 7, 0.1, 0.4, 0.45));
+  s.addLink(makeLink("shank", 0, 3, 0.05, 0.0, 0.4));
+  const auto singular = exodyn::validate(s);
+  REQUIRE(singular.size() == 1);
+  CHECK(singular[0].kind == exodyn::ModelIssue::Kind::Singular);
+  CHECK(singular[0].constraint.empty());
+  CHECK(singular[0].requirement().empty());
+}
+
+TEST_CASE("names: links, coordinates, states and actuators", "[validate]") {
+  CHECK(exodyn::linkLabel(1, "shank") == "link 2 'shank'");
+  CHECK(exodyn::linkLabel(0, "") == "link 1");
+  CHECK(exodyn::coordinateNames(2) ==
+        std::vector<std::string>{"phi_1", "phi_2", "psi_1", "psi_2", "l_1", "l_2"});
+  CHECK(exodyn::stateNames(2, {0, 1, 2, 3, 5}) ==
+        std::vector<std::string>{"phi_1", "phi_2", "psi_1", "psi_2", "l_2", "dphi_1", "dphi_2",
+                                 "dpsi_1", "dpsi_2", "dl_2"});
+  CHECK(exodyn::torqueName(exodyn::Coordinate::Phi, 1) == "M_phi_2");
+  CHECK(exodyn::torqueName(exodyn::Coordinate::Psi, 0) == "M_psi_1");
+  CHECK(exodyn::axialForceName(2) == "Fa_3");
+  CHECK(exodyn::lengthForceName(2) == "F_3");
 }

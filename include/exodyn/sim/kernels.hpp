@@ -18,6 +18,7 @@
 #include <cmath>
 
 namespace exodyn {
+namespace sim {
 namespace detail {
 namespace nv {
 
@@ -207,4 +208,5 @@ struct EigenDenseSolver {
 };
 
 }  // namespace detail
+}  // namespace sim
 }  // namespace exodyn

@@ -24,68 +24,13 @@
 #include <vector>
 
 #include "exodyn/kinematics.hpp"
+#include "exodyn/names.hpp"
 #include "exodyn/sim/kernels.hpp"
+#include "exodyn/sim/options.hpp"
 #include "exodyn/sim/system.hpp"
 
 namespace exodyn {
-
-struct SimulationOptions {
-  enum class Method { BDF, Adams };
-  double t_start = 0.0;
-  double t_end = 1.0;     ///< [s]
-  double dt_out = 0.01;   ///< output sample period [s]
-  Method method = Method::BDF;
-  double rtol = 1e-8;
-  double atol = 1e-10;              ///< scalar absolute tolerance
-  std::vector<double> atol_vector;  ///< per state component [q_f; q̇_f], overrides atol if set
-  double max_step = 0.0;            ///< 0: no limit [s]
-  long max_steps = 10000000;        ///< total step budget over the run
-  /// Stop when |cos ψ_i| falls below this (the angle chart's pole, docs/simulation.md §4).
-  double cos_psi_margin = 1e-3;
-  /// Stop when l_i falls below this fraction of l0_i.
-  double length_margin = 0.01;
-  /// If set, checked before every internal step: non-zero stops the run (status Stopped)
-  /// between output samples. For a signal handler's flag (exosim's SIGINT); the samples
-  /// already emitted are the result.
-  const volatile std::sig_atomic_t* stop_flag = nullptr;
-};
-
-/// CVODE's counters at the end of a run (docs/simulation.md §5).
-struct SimulationStats {
-  long steps = 0, rhs_evals = 0, jac_evals = 0, lin_rhs_evals = 0, err_test_fails = 0,
-       nonlin_iters = 0, nonlin_conv_fails = 0, root_evals = 0;
-  /// Right-hand sides evaluated by exodyn itself: at output samples, and at the quadrature
-  /// nodes of the work integrals when prescribed lengths need their forces (docs/simulation.md §3.2).
-  long output_evals = 0;
-};
-
-/// Work of one actuator over the run, split by sign: the negative part is what recuperation
-/// could recover.
-struct ActuatorWork {
-  std::string name;
-  double positive = 0.0, negative = 0.0;
-};
-
-enum class SimulationStatus {
-  Completed,  ///< reached t_end
-  Singular,   ///< stopped at a coordinate singularity (cos ψ → 0 or l → 0)
-  Failed,     ///< CVODE failed, a non-finite value appeared, or the step budget ran out
-  Stopped,    ///< the sample callback asked to stop
-};
-
-struct SimulationResult {
-  SimulationStatus status = SimulationStatus::Completed;
-  std::string message;    ///< empty on success
-  std::string flag_name;  ///< CVODE's flag (CV_CONV_FAILURE, …) or exodyn's (NON_FINITE, SINGULAR, …)
-  double t_final = 0.0;
-  SimulationStats stats;
-  std::vector<ActuatorWork> work;
-  double work_in = 0.0;     ///< W_in(t_final): work of all inputs
-  double dissipated = 0.0;  ///< D(t_final): energy dissipated by the dampers
-  double max_energy_residual = 0.0;  ///< max over samples of |E − E0 − W_in + D|
-  double wall_time = 0.0;   ///< [s]
-  bool ok() const { return status == SimulationStatus::Completed; }
-};
+namespace sim {
 
 /// What the sample callback sees. The system holds the full q, q̇, q̈, Q and the kinematics
 /// (distal positions in system.data().distal) at time t.
@@ -152,23 +97,9 @@ class Simulator {
   using SampleCallback = std::function<bool(const SimulationSample&)>;
 
   Simulator(const Model& model, std::vector<LinkInputs> inputs, SimulationOptions options)
-      : sys_(model, std::move(inputs)), opt_(std::move(options)) {
-    const int n = sys_.model().nlinks();
-    for (int i = 0; i < n; ++i) {
-      const std::string id = std::to_string(i + 1);
-      names_.push_back("phi_" + id);
-    }
-    std::vector<std::string> full(static_cast<std::size_t>(3 * n));
-    for (int i = 0; i < n; ++i) {
-      const std::string id = std::to_string(i + 1);
-      full[static_cast<std::size_t>(sys_.model().idxPhi(i))] = "phi_" + id;
-      full[static_cast<std::size_t>(sys_.model().idxPsi(i))] = "psi_" + id;
-      full[static_cast<std::size_t>(sys_.model().idxLength(i))] = "l_" + id;
-    }
-    names_.clear();
-    for (int k : sys_.freeCoordinates()) names_.push_back(full[static_cast<std::size_t>(k)]);
-    for (int k : sys_.freeCoordinates()) names_.push_back("d" + full[static_cast<std::size_t>(k)]);
-  }
+      : sys_(model, std::move(inputs)),
+        opt_(std::move(options)),
+        names_(exodyn::stateNames(sys_.model().nlinks(), sys_.freeCoordinates())) {}
 
   SimulationSystem& system() { return sys_; }
   const SimulationOptions& options() const { return opt_; }
@@ -378,11 +309,7 @@ class Simulator {
     return true;
   }
 
-  std::string linkLabel(int i) const {
-    std::string s = "link " + std::to_string(i + 1);
-    if (!sys_.model().link(i).name.empty()) s += " '" + sys_.model().link(i).name + "'";
-    return s;
-  }
+  std::string linkLabel(int i) const { return exodyn::linkLabel(i, sys_.model().link(i).name); }
 
   /// Root functions (docs/simulation.md §4): cos²ψ_i − margin², l_i − margin·l0_i.
   void roots(double t, const double* y, double* g) {
@@ -574,4 +501,5 @@ class Simulator {
   std::string nan_report_, last_error_;
 };
 
+}  // namespace sim
 }  // namespace exodyn

@@ -18,8 +18,11 @@
 #include "exodyn/mass_solve.hpp"
 #include "exodyn/inputs.hpp"
 #include "exodyn/model.hpp"
+#include "exodyn/names.hpp"
+#include "exodyn/sim/options.hpp"
 
 namespace exodyn {
+namespace sim {
 
 /// One source of work on the system: a torque on an angle, an axial force on an elastic
 /// length, or the actuator that imposes a prescribed length.
@@ -43,25 +46,20 @@ class SimulationSystem {
     if (static_cast<int>(inputs_.size()) != n)
       throw std::invalid_argument("inputs: expected one entry per link (" + std::to_string(n) +
                                   "), found " + std::to_string(inputs_.size()));
-    for (int k = 0; k < 2 * n; ++k) free_.push_back(k);  // every angle is free
-    for (int i = 0; i < n; ++i) {
-      if (prescribed(i))
-        prescribed_.push_back(i);
-      else
-        free_.push_back(model_.idxLength(i));
-    }
+    free_ = sim::freeCoordinates(model_, inputs_);
+    for (int i = 0; i < n; ++i)
+      if (prescribed(i)) prescribed_.push_back(i);
     // Actuators in link order: torques, then the axial force or the length actuator.
     for (int i = 0; i < n; ++i) {
-      const std::string id = std::to_string(i + 1);
       const LinkInputs& in = inputs_[static_cast<std::size_t>(i)];
       if (!in.torque_phi.isZero())
-        actuators_.push_back({Actuator::Kind::TorquePhi, i, model_.idxPhi(i), "M_phi_" + id});
+        actuators_.push_back({Actuator::Kind::TorquePhi, i, model_.idxPhi(i), torqueName(Coordinate::Phi, i)});
       if (!in.torque_psi.isZero())
-        actuators_.push_back({Actuator::Kind::TorquePsi, i, model_.idxPsi(i), "M_psi_" + id});
+        actuators_.push_back({Actuator::Kind::TorquePsi, i, model_.idxPsi(i), torqueName(Coordinate::Psi, i)});
       if (prescribed(i))
-        actuators_.push_back({Actuator::Kind::PrescribedLength, i, model_.idxLength(i), "F_" + id});
+        actuators_.push_back({Actuator::Kind::PrescribedLength, i, model_.idxLength(i), lengthForceName(i)});
       else if (!in.axial_force.isZero())
-        actuators_.push_back({Actuator::Kind::AxialForce, i, model_.idxLength(i), "Fa_" + id});
+        actuators_.push_back({Actuator::Kind::AxialForce, i, model_.idxLength(i), axialForceName(i)});
     }
     const int nq = model_.nq(), nf = nfree();
     q_.setZero(nq);
@@ -290,4 +288,5 @@ class SimulationSystem {
   bool dense_ = false;
 };
 
+}  // namespace sim
 }  // namespace exodyn

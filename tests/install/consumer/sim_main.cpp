@@ -14,13 +14,13 @@ int main() {
   model.addLink(rod);
   model.setGravity(Eigen::Vector3d(-9.81, 0.0, 0.0));  // hanging along -x, away from psi = +-pi/2
 
-  exodyn::SimulationOptions options;
+  exodyn::sim::SimulationOptions options;
   options.t_end = 1.0;
-  exodyn::Simulator sim(model, std::vector<exodyn::LinkInputs>(1), options);
+  exodyn::sim::Simulator sim(model, std::vector<exodyn::LinkInputs>(1), options);
   Eigen::VectorXd q(3), qd = Eigen::VectorXd::Zero(3);
   q << 2.6, 0.1, rod.rest_length;  // phi, psi, l: about 0.55 rad from hanging at rest
   int samples = 0;
-  const exodyn::SimulationResult r = sim.run(q, qd, [&](const exodyn::SimulationSample&) {
+  const exodyn::sim::SimulationResult r = sim.run(q, qd, [&](const exodyn::sim::SimulationSample&) {
     ++samples;
     return true;
   });

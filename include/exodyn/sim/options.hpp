@@ -1,0 +1,99 @@
+// exodyn::sim — what a simulation is asked to do and what it reports (docs/simulation.md §1,
+// §5, §6): the options, the state layout, the status, statistics and result types.
+//
+// No SUNDIALS here (standard library and exodyn's Eigen-only headers): exosim reads a
+// config's `simulation:` block into a SimulationOptions without linking CVODE.
+#pragma once
+
+#include <csignal>
+#include <string>
+#include <vector>
+
+#include "exodyn/inputs.hpp"
+#include "exodyn/names.hpp"
+
+namespace exodyn {
+namespace sim {
+
+struct SimulationOptions {
+  enum class Method { BDF, Adams };
+  double t_start = 0.0;
+  double t_end = 1.0;     ///< [s]
+  double dt_out = 0.01;   ///< output sample period [s]
+  Method method = Method::BDF;
+  double rtol = 1e-8;
+  double atol = 1e-10;              ///< scalar absolute tolerance
+  std::vector<double> atol_vector;  ///< per state component [q_f; q̇_f], overrides atol if set
+  double max_step = 0.0;            ///< 0: no limit [s]
+  long max_steps = 10000000;        ///< total step budget over the run
+  /// Stop when |cos ψ_i| falls below this (the angle chart's pole, docs/simulation.md §4).
+  double cos_psi_margin = 1e-3;
+  /// Stop when l_i falls below this fraction of l0_i.
+  double length_margin = 0.01;
+  /// If set, checked before every internal step: non-zero stops the run (status Stopped)
+  /// between output samples. For a signal handler's flag (exosim's SIGINT); the samples
+  /// already emitted are the result.
+  const volatile std::sig_atomic_t* stop_flag = nullptr;
+};
+
+/// The free coordinates of a model under `inputs` (one per link), as indices into q in state
+/// order (docs/simulation.md §1): every angle φ_1..φ_n, ψ_1..ψ_n, then the length l_i of
+/// each elastic link. A prescribed length is a function of time, not part of the state.
+template <typename Model>
+std::vector<int> freeCoordinates(const Model& model, const std::vector<LinkInputs>& inputs) {
+  std::vector<int> free;
+  const int n = model.nlinks();
+  for (int i = 0; i < n; ++i) free.push_back(model.idxPhi(i));
+  for (int i = 0; i < n; ++i) free.push_back(model.idxPsi(i));
+  for (int i = 0; i < n && i < static_cast<int>(inputs.size()); ++i)
+    if (inputs[static_cast<std::size_t>(i)].length_mode != LengthMode::Prescribed)
+      free.push_back(model.idxLength(i));
+  return free;
+}
+
+/// The names of the state components, in state order: phi_1.., psi_1.., l_i of the elastic
+/// links, then the same d-prefixed (used in messages and for a per-component atol).
+template <typename Model>
+std::vector<std::string> stateNames(const Model& model, const std::vector<LinkInputs>& inputs) {
+  return exodyn::stateNames(model.nlinks(), freeCoordinates(model, inputs));
+}
+
+/// CVODE's counters at the end of a run (docs/simulation.md §5).
+struct SimulationStats {
+  long steps = 0, rhs_evals = 0, jac_evals = 0, lin_rhs_evals = 0, err_test_fails = 0,
+       nonlin_iters = 0, nonlin_conv_fails = 0, root_evals = 0;
+  /// Right-hand sides evaluated by exodyn itself: at output samples, and at the quadrature
+  /// nodes of the work integrals when prescribed lengths need their forces (docs/simulation.md §3.2).
+  long output_evals = 0;
+};
+
+/// Work of one actuator over the run, split by sign: the negative part is what recuperation
+/// could recover.
+struct ActuatorWork {
+  std::string name;
+  double positive = 0.0, negative = 0.0;
+};
+
+enum class SimulationStatus {
+  Completed,  ///< reached t_end
+  Singular,   ///< stopped at a coordinate singularity (cos ψ → 0 or l → 0)
+  Failed,     ///< CVODE failed, a non-finite value appeared, or the step budget ran out
+  Stopped,    ///< the sample callback asked to stop
+};
+
+struct SimulationResult {
+  SimulationStatus status = SimulationStatus::Completed;
+  std::string message;    ///< empty on success
+  std::string flag_name;  ///< CVODE's flag (CV_CONV_FAILURE, …) or exodyn's (NON_FINITE, SINGULAR, …)
+  double t_final = 0.0;
+  SimulationStats stats;
+  std::vector<ActuatorWork> work;
+  double work_in = 0.0;     ///< W_in(t_final): work of all inputs
+  double dissipated = 0.0;  ///< D(t_final): energy dissipated by the dampers
+  double max_energy_residual = 0.0;  ///< max over samples of |E − E0 − W_in + D|
+  double wall_time = 0.0;   ///< [s]
+  bool ok() const { return status == SimulationStatus::Completed; }
+};
+
+}  // namespace sim
+}  // namespace exodyn
