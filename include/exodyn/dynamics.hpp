@@ -147,8 +147,10 @@ const typename DataTpl<Scalar, N>::VectorQ& forwardDynamicsRecursive(
     const Scalar bp = Q[p] - c2.psi - g1.psi;
     const Scalar br = Q[r] - g1.length - rules::springForce(L.stiffness, l, L.rest_length) -
                       rules::damperForce(L.damping, Scalar(qd[r]));
-    data.fd_rhs.col(i) = rodJacobianInverseTransposeTimes(data, i, bf, bp, br) +              // J4
-                         detail::rotaryRodInertia(model, data, i) * data.alpha.col(i);        // + P_i α_i
+    const auto& a = data.alpha.col(i);
+    const auto& u = data.u.col(i);
+    data.fd_rhs.col(i) = rodJacobianInverseTransposeTimes(data, i, bf, bp, br) +       // J4
+                         detail::rotaryRodCoefficient(model, data, i) * (a - u * u.dot(a));  // + P_i α_i (O1)
   }
   detail::solveRodSystem(model, data);  // O3
   for (int i = 0; i < model.nlinks(); ++i)

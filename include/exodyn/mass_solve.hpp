@@ -38,14 +38,13 @@ bool invertSpd3(const Eigen::Matrix<Scalar, 3, 3>& A, Eigen::Matrix<Scalar, 3, 3
   return true;
 }
 
-/// O1, rotary part: P_i = (I_i / l_i²)(I₃ − u_i u_iᵀ), the rotary inertia of link i as a 3×3
-/// matrix on its rod vector (J_iᵀ P_i J_i = diag(I_i cos²ψ_i, I_i, 0), the rotary part of M3).
+/// O1, rotary part: P_i = β_i (I₃ − u_i u_iᵀ) with β_i = I_i / l_i², the rotary inertia of
+/// link i as a 3×3 matrix on its rod vector (J_iᵀ P_i J_i = diag(I_i cos²ψ_i, I_i, 0), the
+/// rotary part of M3). factorMass forms P_i; forwardDynamicsRecursive applies it to α_i.
 template <typename Scalar, int N>
-Eigen::Matrix<Scalar, 3, 3> rotaryRodInertia(const ModelTpl<Scalar, N>& model, const DataTpl<Scalar, N>& data,
-                                             int i) {
+Scalar rotaryRodCoefficient(const ModelTpl<Scalar, N>& model, const DataTpl<Scalar, N>& data, int i) {
   const Scalar& l = data.length[i];
-  return (model.link(i).inertia / (l * l)) *
-         (Eigen::Matrix<Scalar, 3, 3>::Identity() - data.u.col(i) * data.u.col(i).transpose());
+  return model.link(i).inertia / (l * l);
 }
 
 /// O3: solves K a = z for rod accelerations a with the factor of factorMass: z in
@@ -96,7 +95,8 @@ Eigen::ComputationInfo factorMass(const ModelTpl<Scalar, N>& model, DataTpl<Scal
   // (i, i), m (1 − n)² I + P to (p, p) and C_i = m n (1 − n) I − P to (i, p).
   for (int i = 0; i < n; ++i) {
     const auto& L = model.link(i);
-    const Matrix3 P = detail::rotaryRodInertia(model, data, i);
+    const Matrix3 P = detail::rotaryRodCoefficient(model, data, i) *
+                      (Matrix3::Identity() - data.u.col(i) * data.u.col(i).transpose());  // O1, P_i
     const Scalar nn = L.com_ratio, mm = L.mass, rest = Scalar(1) - nn;
     data.fd_pivot_inv.template block<3, 3>(0, 3 * i) += P;
     data.fd_pivot_inv.template block<3, 3>(0, 3 * i).diagonal().array() += mm * nn * nn;
