@@ -3,10 +3,19 @@
 // place these names are spelled: validate(), the simulator and exosim all call these.
 #pragma once
 
+#include <charconv>
 #include <string>
 #include <vector>
 
 namespace exodyn {
+
+/// A number in a message: the shortest text that reads back as the same double ("-1",
+/// "0.45", "nan", "inf").
+inline std::string numberText(double v) {
+  char buf[32];
+  const auto r = std::to_chars(buf, buf + sizeof buf, v);
+  return std::string(buf, r.ptr);
+}
 
 /// "link 2 'shank'" for the 0-based link i, or "link 2" when the name is empty.
 inline std::string linkLabel(int i, const std::string& name) {

@@ -4,7 +4,6 @@
 
 #include <Eigen/Eigenvalues>
 
-#include <charconv>
 #include <cmath>
 #include <set>
 #include <string>
@@ -52,13 +51,6 @@ struct ModelIssue {
 };
 
 namespace detail {
-
-/// The shortest text that reads back as the same double.
-inline std::string fmt(double v) {
-  char buf[32];
-  const auto r = std::to_chars(buf, buf + sizeof buf, v);
-  return std::string(buf, r.ptr);
-}
 
 /// Smallest eigenvalue of D^{-1/2} M D^{-1/2} (D = diag M) at a fixed generic pose, and the
 /// corresponding eigenvector; the scaling makes the test independent of units.
@@ -124,7 +116,7 @@ std::vector<ModelIssue> validate(const ModelTpl<Scalar, N>& model) {
   };
   auto number = [&](int link, const char* field, double v, const char* constraint,
                     const char* unit, int component = -1) {
-    violated(link, field, constraint, unit, detail::fmt(v), true, v, ModelIssue::Kind::Range,
+    violated(link, field, constraint, unit, numberText(v), true, v, ModelIssue::Kind::Range,
              component);
   };
   if (N != Eigen::Dynamic && n != N) {

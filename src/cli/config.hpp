@@ -4,6 +4,7 @@
 
 #include <Eigen/Core>
 
+#include <iosfwd>
 #include <map>
 #include <optional>
 #include <string>
@@ -86,6 +87,11 @@ struct LoadResult {
 /// of `table` signals (their errors are located in them, docs/config.md "Tables").
 LoadResult loadConfig(const std::string& text, const std::string& source,
                       const LoadOptions& options = {});
+
+/// What `exosim run` needs beyond a loadable config: simulation.t_end. If it is missing,
+/// prints the located error to `err` and returns false (simulation_block.cpp, with the
+/// other checks of the `simulation:` block; the option ranges are exodyn's).
+bool checkRunSettings(const Config& cfg, std::ostream& err);
 
 /// Reads a whole file ("-" is standard input). On failure returns false and sets `error`
 /// to "cannot read 'x.yaml': No such file or directory".

@@ -252,22 +252,9 @@ int runRun(const RunArgs& args) {
   const std::optional<Config> loaded = loadConfigArgs(args.config, &load_rc);
   if (!loaded) return load_rc;
   const Config& cfg = *loaded;
-  const std::string& source = cfg.source;
   if (args.config.print_config) return writeStdout(effectiveConfigYaml(cfg));
   std::string error;
-  if (!cfg.has_t_end) {
-    Diagnostics diag(source);
-    const KeyPath sim = KeyPath().key("simulation");
-    if (cfg.simulation_given)
-      diag.error(cfg.marks.find(sim), sim.key("t_end"),
-                 "missing required key 't_end' (the end time [s], which exosim run needs)");
-    else
-      diag.error(SourceMark{1, 1}, sim,
-                 "exosim run needs a 'simulation' block with at least t_end, the end time [s] "
-                 "(docs/config.md)");
-    diag.print(std::cerr);
-    return kExitUsage;
-  }
+  if (!checkRunSettings(cfg, std::cerr)) return kExitUsage;
   if (!args.summary.empty() && args.summary != "-" && args.summary == args.output) {
     std::cerr << "exosim: --output and --summary name the same file '" << args.summary << "'\n";
     return kExitUsage;

@@ -1,7 +1,7 @@
 // exosim — the `simulation:` block of a config: exosim run's settings, read into an
 // exodyn::sim::SimulationOptions and checked (docs/config.md, "The simulation block").
 #include <cmath>
-#include <limits>
+#include <iostream>
 #include <vector>
 
 #include "json.hpp"
@@ -16,11 +16,12 @@ using Method = exodyn::sim::SimulationOptions::Method;
 void readAtol(ReadContext& ctx, const MapReader& m, exodyn::sim::SimulationOptions& sim, AtolList* atol) {
   const YAML::Node& node = m.value("atol");
   const KeyPath path = m.path("atol");
+  const exodyn::sim::OptionBound& bound = *exodyn::sim::optionBound("atol");
   auto positive = [&](const YAML::Node& e, const KeyPath& p, SourceMark mk) -> std::optional<double> {
     const auto v = readFiniteNumber(ctx, e, p, mk, "");
     if (!v) return std::nullopt;
-    if (!(*v > 0)) {
-      ctx.diag.error(mk, p, "must be > 0, found " + e.Scalar());
+    if (!bound.admits(*v, sim)) {
+      ctx.diag.error(mk, p, bound.requirement(sim) + ", found " + e.Scalar());
       return std::nullopt;
     }
     return v;
@@ -65,42 +66,22 @@ void readSimulationBlock(ReadContext& ctx, const MapReader& root, Config& cfg, A
   if (!m.ok()) return;
   exodyn::sim::SimulationOptions& sim = cfg.simulation;
   cfg.simulation_given = true;
-  // (key, where, lower bound, bound included, upper bound (exclusive) or none)
-  struct Bounded {
-    const char* key;
-    double* into;
-    double lo;
-    bool lo_included;
-    double hi;  // excluded; +inf for none
-  };
-  const double inf = std::numeric_limits<double>::infinity();
-  const Bounded numbers[] = {
-      {"t_end", &sim.t_end, 0.0, false, inf},
-      {"dt_out", &sim.dt_out, 0.0, false, inf},
-      {"rtol", &sim.rtol, 0.0, false, inf},
-      {"max_step", &sim.max_step, 0.0, true, inf},
-      {"cos_psi_margin", &sim.cos_psi_margin, 0.0, true, 1.0},
-      {"length_margin", &sim.length_margin, 0.0, true, 1.0},
-  };
-  for (const Bounded& b : numbers) {
-    if (!m.has(b.key)) continue;
+  // The ranges are exodyn's (exodyn::sim::optionBounds, also checked by the Simulator);
+  // atol, a number or a list, is read below.
+  for (const exodyn::sim::OptionBound& b : exodyn::sim::optionBounds()) {
+    if (std::string(b.key) == "atol" || !m.has(b.key)) continue;
     const auto v = readFiniteNumber(ctx, m, b.key, m.spec(b.key).unit);
     if (!v) continue;
-    const bool lo_ok = b.lo_included ? *v >= b.lo : *v > b.lo;
-    if (!lo_ok || !(*v < b.hi)) {
-      std::string range = std::string(b.lo_included ? ">= " : "> ") + shortestDecimal(b.lo);
-      if (b.hi < inf) range = "in [" + shortestDecimal(b.lo) + ", " + shortestDecimal(b.hi) + ")";
-      const std::string unit = m.spec(b.key).unit;
+    if (!b.admits(*v, sim)) {
       ctx.diag.error(m.valueMark(b.key), m.path(b.key),
-                      "must be " + range + (unit.empty() ? "" : " " + unit) + ", found " +
-                          m.value(b.key).Scalar());
+                     b.requirement(sim) + ", found " + m.value(b.key).Scalar());
       continue;
     }
-    *b.into = *v;
+    sim.*b.member = *v;
     if (std::string(b.key) == "t_end") cfg.has_t_end = true;
   }
   // The sample count t_end/dt_out must stay an exact integer of a double (and of a long).
-  if (cfg.has_t_end && !(sim.t_end / sim.dt_out <= 1e15)) {
+  if (cfg.has_t_end && !(sim.t_end / sim.dt_out <= exodyn::sim::kMaxOutputSamples)) {
     const std::string key = m.has("dt_out") ? "dt_out" : "t_end";
     ctx.diag.error(m.valueMark(key), m.path(key),
                     "t_end / dt_out = " + rounded(sim.t_end / sim.dt_out) +
@@ -136,6 +117,21 @@ void checkAtolSize(ReadContext& ctx, Config& cfg, const AtolList& atol) {
                       " entries, one per state component (" + list + "), found " +
                       std::to_string(atol.count));
   cfg.simulation.atol_vector.clear();
+}
+
+bool checkRunSettings(const Config& cfg, std::ostream& err) {
+  if (cfg.has_t_end) return true;
+  Diagnostics diag(cfg.source);
+  const KeyPath sim = KeyPath().key("simulation");
+  if (cfg.simulation_given)
+    diag.error(cfg.marks.find(sim), sim.key("t_end"),
+               "missing required key 't_end' (the end time [s], which exosim run needs)");
+  else
+    diag.error(SourceMark{1, 1}, sim,
+               "exosim run needs a 'simulation' block with at least t_end, the end time [s] "
+               "(docs/config.md)");
+  diag.print(err);
+  return false;
 }
 
 }  // namespace exosim

@@ -376,6 +376,33 @@ TEST_CASE("the step budget and impossible tolerances fail cleanly", "[simulation
   }
 }
 
+TEST_CASE("checkOptions: every option's range, in one list", "[simulation]") {
+  using exodyn::sim::checkOptions;
+  CHECK(checkOptions(SimulationOptions{}, 4).empty());
+  auto with = [](auto set) {
+    SimulationOptions o;
+    set(o);
+    return checkOptions(o, 4);
+  };
+  CHECK(with([](SimulationOptions& o) { o.t_start = 2.0; o.t_end = 1.0; }) ==
+        "t_end must be > 2 [s], found 1");
+  CHECK(with([](SimulationOptions& o) { o.dt_out = 0.0; }) == "dt_out must be > 0 [s], found 0");
+  CHECK(with([](SimulationOptions& o) { o.rtol = -1.0; }) == "rtol must be > 0, found -1");
+  CHECK(with([](SimulationOptions& o) { o.atol = std::nan(""); }) == "atol must be > 0, found nan");
+  CHECK(with([](SimulationOptions& o) { o.max_step = -0.5; }) == "max_step must be >= 0 [s], found -0.5");
+  CHECK(with([](SimulationOptions& o) { o.cos_psi_margin = 1.0; }) ==
+        "cos_psi_margin must be in [0, 1), found 1");
+  CHECK(with([](SimulationOptions& o) { o.length_margin = -0.1; }) ==
+        "length_margin must be in [0, 1), found -0.1");
+  CHECK(with([](SimulationOptions& o) { o.t_end = 1e300; o.dt_out = 1e-300; }) ==
+        "(t_end - t_start) / dt_out = inf output samples, more than 1e15");
+  CHECK(with([](SimulationOptions& o) { o.atol_vector = {1e-8, 1e-8, 1e-8}; }) ==
+        "atol: expected 4 entries (one per state component)");
+  CHECK(with([](SimulationOptions& o) { o.atol_vector = {1e-8, 0.0, 1e-8, 1e-8}; }) ==
+        "atol: every entry must be > 0, found 0");
+  CHECK(with([](SimulationOptions& o) { o.max_steps = 0; }) == "max_steps must be > 0");
+}
+
 TEST_CASE("tables interpolate linearly, by natural and by periodic cubic splines", "[inputs]") {
   using exodyn::Table;
   const std::vector<double> t = {0.0, 0.5, 1.0, 1.5, 2.0};

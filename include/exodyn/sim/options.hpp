@@ -5,7 +5,9 @@
 // config's `simulation:` block into a SimulationOptions without linking CVODE.
 #pragma once
 
+#include <cmath>
 #include <csignal>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -35,6 +37,79 @@ struct SimulationOptions {
   /// already emitted are the result.
   const volatile std::sig_atomic_t* stop_flag = nullptr;
 };
+
+/// The largest number of output samples (t_end − t_start) / dt_out: the sample times stay
+/// exact integers of a double (and of a long).
+constexpr double kMaxOutputSamples = 1e15;
+
+/// The admissible range of a numeric option: finite, above `lo` (or at it, if lo_included)
+/// and below `hi` (excluded; +inf: no bound). optionBounds() is the one list of these rules:
+/// checkOptions() applies it, and so does exosim's `simulation:` reader (to locate each
+/// value in the file).
+struct OptionBound {
+  const char* key;
+  double SimulationOptions::*member;
+  double lo;
+  bool lo_included;
+  double hi;
+  const char* unit;    ///< "[s]" or ""
+  bool after_t_start;  ///< the lower bound is t_start, not lo (t_end)
+
+  double lower(const SimulationOptions& o) const { return after_t_start ? o.t_start : lo; }
+  bool admits(double v, const SimulationOptions& o) const {
+    const double l = lower(o);
+    return std::isfinite(v) && (lo_included ? v >= l : v > l) && v < hi;
+  }
+  /// "must be > 0 [s]", "must be >= 0", "must be in [0, 1)".
+  std::string requirement(const SimulationOptions& o) const {
+    const std::string l = numberText(lower(o));
+    std::string r = hi < std::numeric_limits<double>::infinity()
+                        ? "in " + std::string(lo_included ? "[" : "(") + l + ", " + numberText(hi) + ")"
+                        : (lo_included ? ">= " : "> ") + l;
+    return "must be " + r + (*unit ? std::string(" ") + unit : "");
+  }
+};
+
+/// The ranges of the numeric options (docs/simulation.md §5, docs/config.md "simulation").
+inline const std::vector<OptionBound>& optionBounds() {
+  constexpr double inf = std::numeric_limits<double>::infinity();
+  static const std::vector<OptionBound> bounds = {
+      {"t_end", &SimulationOptions::t_end, 0.0, false, inf, "[s]", true},
+      {"dt_out", &SimulationOptions::dt_out, 0.0, false, inf, "[s]", false},
+      {"rtol", &SimulationOptions::rtol, 0.0, false, inf, "", false},
+      {"atol", &SimulationOptions::atol, 0.0, false, inf, "", false},
+      {"max_step", &SimulationOptions::max_step, 0.0, true, inf, "[s]", false},
+      {"cos_psi_margin", &SimulationOptions::cos_psi_margin, 0.0, true, 1.0, "", false},
+      {"length_margin", &SimulationOptions::length_margin, 0.0, true, 1.0, "", false},
+  };
+  return bounds;
+}
+
+/// The bound of the option `key` (one of optionBounds()); nullptr if it has none.
+inline const OptionBound* optionBound(const std::string& key) {
+  for (const OptionBound& b : optionBounds())
+    if (key == b.key) return &b;
+  return nullptr;
+}
+
+/// Whether `o` can be run for a state of `nstate` components: "" if so, else what is wrong
+/// ("dt_out must be > 0 [s], found 0"). The Simulator reports it as BAD_INPUT.
+inline std::string checkOptions(const SimulationOptions& o, int nstate) {
+  for (const OptionBound& b : optionBounds()) {
+    const double v = o.*b.member;
+    if (!b.admits(v, o)) return std::string(b.key) + " " + b.requirement(o) + ", found " + numberText(v);
+  }
+  const double samples = (o.t_end - o.t_start) / o.dt_out;
+  if (!(samples <= kMaxOutputSamples))
+    return "(t_end - t_start) / dt_out = " + numberText(samples) + " output samples, more than 1e15";
+  if (!o.atol_vector.empty() && static_cast<int>(o.atol_vector.size()) != nstate)
+    return "atol: expected " + std::to_string(nstate) + " entries (one per state component)";
+  const OptionBound& atol = *optionBound("atol");
+  for (double a : o.atol_vector)
+    if (!atol.admits(a, o)) return "atol: every entry " + atol.requirement(o) + ", found " + numberText(a);
+  if (!(o.max_steps > 0)) return "max_steps must be > 0";
+  return "";
+}
 
 /// The free coordinates of a model under `inputs` (one per link), as indices into q in state
 /// order (docs/simulation.md §1): every angle φ_1..φ_n, ψ_1..ψ_n, then the length l_i of

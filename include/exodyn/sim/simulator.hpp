@@ -119,7 +119,7 @@ class Simulator {
       r.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
       return r;
     };
-    const std::string bad = checkOptions(q0, qd0);
+    const std::string bad = checkInput(q0, qd0);
     if (!bad.empty()) {
       res.status = SimulationStatus::Failed;
       res.flag_name = "BAD_INPUT";
@@ -280,19 +280,12 @@ class Simulator {
     return finish(res);
   }
 
-  std::string checkOptions(const Eigen::VectorXd& q0, const Eigen::VectorXd& qd0) const {
+  /// The initial state and the options (sim::checkOptions): "" if they can be run.
+  std::string checkInput(const Eigen::VectorXd& q0, const Eigen::VectorXd& qd0) const {
     const int nq = sys_.model().nq();
     if (q0.size() != nq || qd0.size() != nq) return "q0 and qd0 must have 3n = " + std::to_string(nq) + " entries";
     if (!q0.allFinite() || !qd0.allFinite()) return "the initial state has non-finite values";
-    if (!(opt_.t_end > opt_.t_start)) return "t_end must be greater than t_start";
-    if (!(opt_.dt_out > 0)) return "dt_out must be > 0";
-    if (!(opt_.rtol > 0) || !(opt_.atol > 0)) return "rtol and atol must be > 0";
-    if (!opt_.atol_vector.empty() && static_cast<int>(opt_.atol_vector.size()) != sys_.nstate())
-      return "atol: expected " + std::to_string(sys_.nstate()) + " entries (one per state component)";
-    for (double a : opt_.atol_vector)
-      if (!(a > 0)) return "atol: every entry must be > 0";
-    if (!(opt_.max_steps > 0)) return "max_steps must be > 0";
-    return "";
+    return sim::checkOptions(opt_, sys_.nstate());
   }
 
   /// Output times t_start + k dt_out, the last one clipped to t_end (k = 0..lastOutput()).
