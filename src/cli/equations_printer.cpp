@@ -64,98 +64,62 @@ std::vector<std::pair<bool, std::string>> Printer::terms(const Ex& e) const {
   return out;
 }
 
+namespace {
+
+/// The name of each symbol in the three notations: '#' stands for the link number (SymPy
+/// "_k", text subscript digits, TeX the digits), '|' for a comma between two link numbers
+/// from link 10 on ("μ₁₀,₁₀").
+struct SymbolName {
+  Sym sym;
+  const char *sympy, *text, *tex;
+};
+
+const SymbolName kSymbolNames[] = {
+    {Sym::MuDiag, "mu##", "μ#|#", "\\mu_{#|#}"},
+    {Sym::Gamma, "gamma#", "γ#", "\\gamma_{#}"},
+    {Sym::Mass, "m#", "m#", "m_{#}"},
+    {Sym::ComRatio, "n#", "n#", "n_{#}"},
+    {Sym::Inertia, "I#", "I#", "I_{#}"},
+    {Sym::Stiffness, "k#", "k#", "k_{#}"},
+    {Sym::Damping, "c#", "c#", "c_{#}"},
+    {Sym::Gravity, "g", "g", "g"},
+    {Sym::GravityX, "g_x", "g_x", "g_{x}"},
+    {Sym::GravityY, "g_y", "g_y", "g_{y}"},
+    {Sym::GravityZ, "g_z", "g_z", "g_{z}"},
+    {Sym::Length, "l#", "l#", "l_{#}"},
+    {Sym::RestLength, "l0#", "l0#", "l_{0,#}"},
+    {Sym::LengthRate, "ld#", "l̇#", "\\dot{l}_{#}"},
+    {Sym::PhiRate, "phid#", "φ̇#", "\\dot{\\varphi}_{#}"},
+    {Sym::PsiRate, "psid#", "ψ̇#", "\\dot{\\psi}_{#}"},
+    {Sym::PhiAcc, "phidd#", "φ̈#", "\\ddot{\\varphi}_{#}"},
+    {Sym::PsiAcc, "psidd#", "ψ̈#", "\\ddot{\\psi}_{#}"},
+    {Sym::LengthAcc, "ldd#", "l̈#", "\\ddot{l}_{#}"},
+    {Sym::Phi, "phi#", "φ#", "\\varphi_{#}"},
+    {Sym::Psi, "psi#", "ψ#", "\\psi_{#}"},
+    {Sym::TorquePhi, "M_phi#", "Mφ#", "M_{\\varphi #}"},
+    {Sym::TorquePsi, "M_psi#", "Mψ#", "M_{\\psi #}"},
+    {Sym::AxialForce, "Fa#", "Fa#", "F^{a}_{#}"},
+    {Sym::LengthForce, "F#", "F#", "F_{#}"},
+};
+
+}  // namespace
+
 std::string Printer::symbol(Sym s, int link) const {
   const int k = link + 1;  // links are numbered from 1 in every output
-  if (sympy()) {
-    const std::string i = "_" + std::to_string(k);
-    switch (s) {
-      case Sym::MuDiag: return "mu" + i + i;
-      case Sym::Gamma: return "gamma" + i;
-      case Sym::Mass: return "m" + i;
-      case Sym::ComRatio: return "n" + i;
-      case Sym::Inertia: return "I" + i;
-      case Sym::Stiffness: return "k" + i;
-      case Sym::Damping: return "c" + i;
-      case Sym::Gravity: return "g";
-      case Sym::GravityX: return "g_x";
-      case Sym::GravityY: return "g_y";
-      case Sym::GravityZ: return "g_z";
-      case Sym::Length: return "l" + i;
-      case Sym::RestLength: return "l0" + i;
-      case Sym::LengthRate: return "ld" + i;
-      case Sym::PhiRate: return "phid" + i;
-      case Sym::PsiRate: return "psid" + i;
-      case Sym::PhiAcc: return "phidd" + i;
-      case Sym::PsiAcc: return "psidd" + i;
-      case Sym::LengthAcc: return "ldd" + i;
-      case Sym::Phi: return "phi" + i;
-      case Sym::Psi: return "psi" + i;
-      case Sym::TorquePhi: return "M_phi" + i;
-      case Sym::TorquePsi: return "M_psi" + i;
-      case Sym::AxialForce: return "Fa" + i;
-      case Sym::LengthForce: return "F" + i;
-    }
+  const char* pattern = "?";
+  for (const SymbolName& n : kSymbolNames)
+    if (n.sym == s) pattern = sympy() ? n.sympy : text() ? n.text : n.tex;
+  const std::string number = sympy() ? "_" + std::to_string(k) : text() ? digitsWith(k, kSubDigits) : std::to_string(k);
+  std::string name;
+  for (const char* c = pattern; *c; ++c) {
+    if (*c == '#')
+      name += number;
+    else if (*c == '|')
+      name += k >= 10 ? "," : "";
+    else
+      name += *c;
   }
-  if (text()) {
-    const std::string i = digitsWith(k, kSubDigits);
-    switch (s) {
-      case Sym::MuDiag: return "μ" + i + (k >= 10 ? "," : "") + i;
-      case Sym::Gamma: return "γ" + i;
-      case Sym::Mass: return "m" + i;
-      case Sym::ComRatio: return "n" + i;
-      case Sym::Inertia: return "I" + i;
-      case Sym::Stiffness: return "k" + i;
-      case Sym::Damping: return "c" + i;
-      case Sym::Gravity: return "g";
-      case Sym::GravityX: return "g_x";
-      case Sym::GravityY: return "g_y";
-      case Sym::GravityZ: return "g_z";
-      case Sym::Length: return "l" + i;
-      case Sym::RestLength: return "l0" + i;
-      case Sym::LengthRate: return "l̇" + i;
-      case Sym::PhiRate: return "φ̇" + i;
-      case Sym::PsiRate: return "ψ̇" + i;
-      case Sym::PhiAcc: return "φ̈" + i;
-      case Sym::PsiAcc: return "ψ̈" + i;
-      case Sym::LengthAcc: return "l̈" + i;
-      case Sym::Phi: return "φ" + i;
-      case Sym::Psi: return "ψ" + i;
-      case Sym::TorquePhi: return "Mφ" + i;
-      case Sym::TorquePsi: return "Mψ" + i;
-      case Sym::AxialForce: return "Fa" + i;
-      case Sym::LengthForce: return "F" + i;
-    }
-  }
-  const std::string i = "_{" + std::to_string(k) + "}";
-  switch (s) {
-    case Sym::MuDiag:
-      return "\\mu_{" + std::to_string(k) + (k >= 10 ? "," : "") + std::to_string(k) + "}";
-    case Sym::Gamma: return "\\gamma" + i;
-    case Sym::Mass: return "m" + i;
-    case Sym::ComRatio: return "n" + i;
-    case Sym::Inertia: return "I" + i;
-    case Sym::Stiffness: return "k" + i;
-    case Sym::Damping: return "c" + i;
-    case Sym::Gravity: return "g";
-    case Sym::GravityX: return "g_{x}";
-    case Sym::GravityY: return "g_{y}";
-    case Sym::GravityZ: return "g_{z}";
-    case Sym::Length: return "l" + i;
-    case Sym::RestLength: return "l_{0," + std::to_string(k) + "}";
-    case Sym::LengthRate: return "\\dot{l}" + i;
-    case Sym::PhiRate: return "\\dot{\\varphi}" + i;
-    case Sym::PsiRate: return "\\dot{\\psi}" + i;
-    case Sym::PhiAcc: return "\\ddot{\\varphi}" + i;
-    case Sym::PsiAcc: return "\\ddot{\\psi}" + i;
-    case Sym::LengthAcc: return "\\ddot{l}" + i;
-    case Sym::Phi: return "\\varphi" + i;
-    case Sym::Psi: return "\\psi" + i;
-    case Sym::TorquePhi: return "M_{\\varphi " + std::to_string(k) + "}";
-    case Sym::TorquePsi: return "M_{\\psi " + std::to_string(k) + "}";
-    case Sym::AxialForce: return "F^{a}" + i;
-    case Sym::LengthForce: return "F" + i;
-  }
-  return "?";
+  return name;
 }
 
 std::string Printer::paren(const std::string& s) const {
