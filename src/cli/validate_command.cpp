@@ -9,6 +9,8 @@
 #include <string>
 #include <vector>
 
+#include <exodyn/rules/mass.hpp>
+
 #include "commands.hpp"
 #include "config_args.hpp"
 #include "eval.hpp"
@@ -72,7 +74,7 @@ Summary summarize(const Config& cfg, const EvalResult& ev) {
     AxialMode a;
     a.link = i;
     a.k = l.stiffness;
-    a.isolated_mass = l.mass * l.com_ratio * l.com_ratio;
+    a.isolated_mass = exodyn::rules::muDiag(l.mass, l.com_ratio, 0.0);  // M1 of the link alone
     a.isolated_omega = std::sqrt(a.k / a.isolated_mass);  // inf for com_ratio 0
     const int r = m.idxLength(i);
     a.mass = ev.M(r, r);

@@ -18,6 +18,7 @@
 #include "exodyn/mass_solve.hpp"
 #include "exodyn/inputs.hpp"
 #include "exodyn/model.hpp"
+#include "exodyn/rules/axial.hpp"
 #include "exodyn/names.hpp"
 #include "exodyn/sim/options.hpp"
 
@@ -231,10 +232,8 @@ class SimulationSystem {
   /// Power dissipated by the dampers of the elastic links, Σ c_i l̇_i².
   double dissipation() const {
     double d = 0.0;
-    for (int i = 0; i < model_.nlinks(); ++i) {
-      const double ld = qd_[model_.idxLength(i)];
-      d += model_.link(i).damping * ld * ld;
-    }
+    for (int i = 0; i < model_.nlinks(); ++i)
+      d += rules::damperPower(model_.link(i).damping, qd_[model_.idxLength(i)]);  // S2 · l̇
     return d;
   }
 
