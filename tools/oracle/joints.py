@@ -420,6 +420,10 @@ def main():
         fh.write("# written by tools/oracle/joints.py\n")
         for nm in names:
             fh.write(nm + "\n")
+        # cases written by the one-off MuJoCo cross-check (tools/oracle/mujoco_joints.py)
+        for nm in sorted(os.listdir(args.out)):
+            if nm.startswith("mujoco_") and nm.endswith(".json"):
+                fh.write(nm + "\n")
 
 
 if __name__ == "__main__":
