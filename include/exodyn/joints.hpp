@@ -354,6 +354,36 @@ const typename JointDataTpl<Scalar, N>::VectorQ& jointMotorForces(const ModelTpl
   return jointMotorForcesFromFrames(model, joints, data, jdata, tau);
 }
 
+/// ∂θ/∂q (2n × 3n, row 2i+k for axis k+1 of link i's joint) into the caller's D, at the
+/// frames in data and jdata: T1 for a unit torque, walked from link i to the base only (its
+/// row is zero outside the angle columns of i and its ancestors). O(n · depth). With it,
+/// Q = Dᵀ τ and θ̇ = D q̇; e.g. the joint torques that produce given generalized forces.
+template <typename Scalar, int N, typename JacobianMatrix>
+void jointAngleJacobianFromFrames(const ModelTpl<Scalar, N>& model, const JointsTpl<Scalar>& joints,
+                                  const DataTpl<Scalar, N>& data, const JointDataTpl<Scalar, N>& jdata,
+                                  const Eigen::MatrixBase<JacobianMatrix>& D_) {
+  auto& D = const_cast<Eigen::MatrixBase<JacobianMatrix>&>(D_).derived();
+  detail::checkJoints(model, joints, jdata);
+  EXODYN_ASSERT(D.rows() == 2 * model.nlinks() && D.cols() == model.nq(), "exodyn: dtheta/dq must be 2n x 3n");
+  D.setZero();
+  for (int i = 0; i < model.nlinks(); ++i)
+    for (int k = 0; k < 2; ++k) {
+      Scalar t1(k == 0 ? 1 : 0), t2(k == 1 ? 1 : 0);
+      rules::Vec3<Scalar> lambda = {Scalar(0), Scalar(0), Scalar(0)};
+      for (int a = i; a != kBase; a = model.parent(a)) {
+        const rules::MotorStep<Scalar> s = rules::motorStep(
+            t1, t2, lambda, detail::vec3<Scalar>(jdata.axis1.col(a)), detail::vec3<Scalar>(jdata.axis2.col(a)),
+            detail::vec3<Scalar>(jdata.grad1.col(a)), detail::vec3<Scalar>(jdata.grad2.col(a)),
+            detail::vec3<Scalar>(data.u.col(a)), detail::vec3<Scalar>(data.e_phi.col(a)),
+            detail::vec3<Scalar>(data.e_psi.col(a)), data.cos_psi[a]);  // T1
+        D(2 * i + k, model.idxPhi(a)) = s.q_phi;
+        D(2 * i + k, model.idxPsi(a)) = s.q_psi;
+        lambda = s.to_parent;
+        t1 = t2 = Scalar(0);
+      }
+    }
+}
+
 /// The motors' power Σ τ(k, i) θ̇(k, i), at the rates in jdata (jointRatesFromFrames);
 /// equals Qᵀ q̇ with Q = jointMotorForces (T1).
 template <typename Scalar, int N, typename TorqueMatrix>

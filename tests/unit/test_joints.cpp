@@ -130,6 +130,10 @@ TEST_CASE("joints: frames, angles, rates, motor and point forces match the SymPy
       const Eigen::MatrixXd D_ref = exotest::mat(c["dtheta_dq"]);
       INFO("dtheta/dq rel err " << relErr(D, D_ref));
       CHECK(closeRel(D, D_ref, tol));
+      Eigen::MatrixXd Dj(2 * n, 3 * n);
+      exodyn::jointAngleJacobianFromFrames(model, joints, data, jdata, Dj);
+      INFO("jointAngleJacobian rel err " << relErr(Dj, D_ref));
+      CHECK(closeRel(Dj, D_ref, tol));
       const Eigen::VectorXd Qm = exodyn::jointMotorForcesFromFrames(model, joints, data, jdata, tau);
       const Eigen::VectorXd Qm_ref = exotest::vec(c["Q_motor"]);
       INFO("Q_motor rel err " << relErr(Qm, Qm_ref));
@@ -209,6 +213,9 @@ TEST_CASE("joints: automatic differentiation of theta(q) equals T1's dtheta/dq a
                       << ", variant " << variant << ": rel err " << relErr(D, D_ad));
       CHECK(closeRel(theta_ad, theta, 1e-15, 1.0));
       CHECK(closeRel(D, D_ad, 1e-12));
+      Eigen::MatrixXd Dj(2 * model.nlinks(), model.nq());
+      exodyn::jointAngleJacobianFromFrames(model, joints, data, jdata, Dj);
+      CHECK(closeRel(Dj, D_ad, 1e-12));
       // A2: θ̇ = (∂θ/∂q) q̇.
       const Eigen::VectorXd rates = D_ad * s.qd;
       for (int i = 0; i < model.nlinks(); ++i)
