@@ -53,7 +53,10 @@ target_link_libraries(exodyn INTERFACE Eigen3::Eigen)
 option(EXODYN_WITH_SIM "Build exodyn::sim (include/exodyn/sim, needs SUNDIALS 6 CVODE)" ON)
 set(EXODYN_SUNDIALS_COMPONENTS cvode nvecserial sunmatrixdense sunlinsoldense sunnonlinsolfixedpoint)
 if(EXODYN_WITH_SIM)
-  find_package(SUNDIALS 6 NO_MODULE COMPONENTS ${EXODYN_SUNDIALS_COMPONENTS})
+  find_package(SUNDIALS 6 QUIET NO_MODULE COMPONENTS ${EXODYN_SUNDIALS_COMPONENTS})
+  if(NOT SUNDIALS_FOUND)  # no SUNDIALSConfig.cmake: CVODE's headers and library directly
+    include("${CMAKE_CURRENT_SOURCE_DIR}/cmake/exodynFindCvode.cmake")
+  endif()
   if(NOT SUNDIALS_FOUND)
     message(FATAL_ERROR "exodyn::sim needs SUNDIALS 6 (CVODE): install it (Debian: libsundials-dev, "
                         "or run tools/setup.sh), or configure with -DEXODYN_WITH_SIM=OFF")

@@ -1,5 +1,6 @@
 # Consistency checks that keep the docs honest (ctest -L repo):
-#   * README.md quotes .ci/run's command verbatim, on a line of its own;
+#   * README.md quotes .ci/run's command verbatim, on a line of its own, and the run command
+#     (RUN_COMMAND) whose exosim part repo.readme_run_command runs;
 #   * README.md's C++ example is tests/install/consumer/main.cpp, verbatim (the install test
 #     compiles and runs that file);
 #   * include/exodyn/exodyn.hpp includes every public header.
@@ -26,6 +27,15 @@ else()
   string(FIND "\n${readme}" "\n${ci_cmd}\n" at)
   if(at EQUAL -1)
     fail("README.md does not quote .ci/run's command on a line of its own: ${ci_cmd}")
+  endif()
+endif()
+
+# 1b. The RUN command (-DRUN_COMMAND, from tests/CMakeLists.txt, whose repo.readme_run_command
+#     runs its exosim part), on a line of its own.
+if(DEFINED RUN_COMMAND)
+  string(FIND "\n${readme}" "\n${RUN_COMMAND}\n" at)
+  if(at EQUAL -1)
+    fail("README.md does not quote the run command on a line of its own: ${RUN_COMMAND}")
   endif()
 endif()
 

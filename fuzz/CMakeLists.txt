@@ -15,10 +15,13 @@ if(NOT TARGET exosim_core)
   message(FATAL_ERROR "fuzz/ needs exosim_core (src/cli): configure with EXODYN_BUILD_CLI=ON")
 endif()
 
+# exodyn_fuzzers: every fuzzer (tools/ci/fuzz.sh builds this target, not all of exosim).
+add_custom_target(exodyn_fuzzers)
 function(exodyn_add_fuzzer name source)
   add_executable(${name} ${source})
   target_link_libraries(${name} PRIVATE exosim_core ${ARGN})
   target_link_options(${name} PRIVATE -fsanitize=fuzzer)
+  add_dependencies(exodyn_fuzzers ${name})
 endfunction()
 
 exodyn_add_fuzzer(fuzz_config fuzz_config.cpp)

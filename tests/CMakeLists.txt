@@ -17,7 +17,23 @@ file(GLOB EXODYN_UNIT_TEST_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR
 if(NOT TARGET exodyn_sim)
   list(FILTER EXODYN_UNIT_TEST_SOURCES EXCLUDE REGEX "/test_sim[^/]*\\.cpp$")
 endif()
-add_executable(exodyn_unit_tests unit/main.cpp ${EXODYN_UNIT_TEST_SOURCES})
+# Catch2's main and its implementation (CATCH_CONFIG_MAIN), the costliest part of a test binary
+# to compile, are compiled once for the unit and the allocation tests, and with -O1 in the
+# optimized configurations: the runner's own code needs no -O3 (the tests' code keeps it).
+# In a sanitizer build (tools/ci/sanitize.sh) the runner, third-party code that is not under
+# test, is compiled without instrumentation or debug info at -O0 (4 s instead of 40 s with
+# clang); the tests and everything they call stay instrumented.
+add_library(exodyn_catch_main OBJECT unit/main.cpp)
+target_link_libraries(exodyn_catch_main PRIVATE Catch2::Catch2)
+if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  if(CMAKE_CXX_FLAGS MATCHES "-fsanitize=")
+    target_compile_options(exodyn_catch_main PRIVATE -fno-sanitize=all -O0 -g0)
+  else()
+    target_compile_options(exodyn_catch_main PRIVATE $<$<NOT:$<CONFIG:Debug>>:-O1>)
+  endif()
+endif()
+
+add_executable(exodyn_unit_tests $<TARGET_OBJECTS:exodyn_catch_main> ${EXODYN_UNIT_TEST_SOURCES})
 target_link_libraries(exodyn_unit_tests PRIVATE exodyn::exodyn Catch2::Catch2 ${EXODYN_YAML_TARGET})
 if(TARGET exodyn_sim)
   target_link_libraries(exodyn_unit_tests PRIVATE exodyn::sim)
@@ -31,7 +47,7 @@ catch_discover_tests(exodyn_unit_tests TEST_PREFIX "unit." PROPERTIES LABELS uni
 
 # ---- allocation counting (issue 5): its own binary, as it replaces the global operator new
 if(TARGET exodyn_sim)
-  add_executable(exodyn_alloc_tests unit/main.cpp alloc/test_allocations.cpp)
+  add_executable(exodyn_alloc_tests $<TARGET_OBJECTS:exodyn_catch_main> alloc/test_allocations.cpp)
   target_include_directories(exodyn_alloc_tests PRIVATE unit)
   target_link_libraries(exodyn_alloc_tests PRIVATE exodyn::sim Catch2::Catch2)
   catch_discover_tests(exodyn_alloc_tests TEST_PREFIX "alloc." PROPERTIES LABELS unit)
@@ -59,12 +75,19 @@ foreach(header IN LISTS EXODYN_PUBLIC_HEADERS)
   endif()
   list(APPEND _header_tus "${_tu}")
 endforeach()
-add_library(exodyn_header_check OBJECT ${_header_tus})
+# Not part of the default build: the test headers.self_contained builds it. With g++ or clang
+# each TU is only parsed and checked (-fsyntax-only, through cmake/exodynSyntaxOnly.sh, which
+# then leaves the empty object file the build tools expect): a header that is not
+# self-contained fails just the same, without the cost of generating code.
+add_library(exodyn_header_check OBJECT EXCLUDE_FROM_ALL ${_header_tus})
 target_link_libraries(exodyn_header_check PRIVATE exodyn::exodyn)
 if(TARGET exodyn_sim)
   target_link_libraries(exodyn_header_check PRIVATE exodyn::sim)
 endif()
-# Built with everything else; the test makes a broken header show up in ctest too.
+if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang" AND NOT CMAKE_HOST_WIN32)
+  set(_launcher sh "${PROJECT_SOURCE_DIR}/cmake/exodynSyntaxOnly.sh" ${CMAKE_CXX_COMPILER_LAUNCHER})
+  set_target_properties(exodyn_header_check PROPERTIES CXX_COMPILER_LAUNCHER "${_launcher}")
+endif()
 add_test(NAME headers.self_contained
          COMMAND "${CMAKE_COMMAND}" --build "${PROJECT_BINARY_DIR}" --target exodyn_header_check
                  --config $<CONFIG>)
@@ -100,15 +123,21 @@ endif()
 set_tests_properties(headers.self_contained PROPERTIES RESOURCE_LOCK exodyn_build_tree)
 
 # ---- the README cannot drift from .ci/run, the consumer's main.cpp and the headers ------
+# README.md's RUN command: its setup part, and the exosim arguments that
+# repo.readme_run_command runs.
+set(EXODYN_README_RUN_SETUP "bash tools/setup.sh --only exosim")
+set(EXODYN_README_RUN_ARGS eval examples/one_link.yaml)
+string(REPLACE ";" " " _readme_run_args "${EXODYN_README_RUN_ARGS}")
 add_test(NAME repo.readme_in_sync
          COMMAND "${CMAKE_COMMAND}" -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+                 "-DRUN_COMMAND=${EXODYN_README_RUN_SETUP} && build/bin/exosim ${_readme_run_args}"
                  -P "${PROJECT_SOURCE_DIR}/cmake/exodynRepoChecks.cmake")
 set_tests_properties(repo.readme_in_sync PROPERTIES LABELS repo)
 
 # README.md's RUN command, less its setup: exosim eval examples/one_link.yaml, from the root.
 if(TARGET exosim)
   add_test(NAME repo.readme_run_command
-           COMMAND exosim eval examples/one_link.yaml
+           COMMAND exosim ${EXODYN_README_RUN_ARGS}
            WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}")
   set_tests_properties(repo.readme_run_command PROPERTIES LABELS repo)
 endif()

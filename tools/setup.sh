@@ -1,13 +1,21 @@
 #!/usr/bin/env bash
 # tools/setup.sh: installs exodyn's build dependencies where missing (Debian 12 packages),
-# then configures and builds the project into build/ (Release).
+# then configures and builds the project into build/ (Release), and prints how long each
+# part took.
 #
-#   bash tools/setup.sh
+#   bash tools/setup.sh                 everything: all the packages below, then the library's
+#                                       tests, exosim and its tests, the benchmarks
+#   bash tools/setup.sh --only exosim   only exosim (build/bin/exosim) and what it needs: the
+#                                       compiler, CMake, Eigen, yaml-cpp, CLI11 and CVODE (its
+#                                       runtime library, plus the headers of libsundials-dev
+#                                       unpacked under build/_deps/ when that package is not
+#                                       installed: it would bring MPI, PETSc and gfortran along)
 #
 # Idempotent: packages already installed are left alone (apt is not called at all when
-# nothing is missing), and a second build only rebuilds what changed. Needs root or sudo
-# only when a package is missing. On another distribution, install the equivalents of
-# PACKAGES below yourself and run with EXODYN_SKIP_PACKAGES=1.
+# nothing is missing), and a second build only rebuilds what changed; --only exosim keeps the
+# configuration of a build/ that exists and builds just its exosim. Needs root or sudo only
+# when a package is missing. On another distribution, install the equivalents of PACKAGES
+# below yourself and run with EXODYN_SKIP_PACKAGES=1.
 set -euo pipefail
 
 say() { printf '[setup] %s\n' "$*"; }
@@ -33,7 +41,34 @@ PACKAGES=(
   python3-matplotlib  # tools/plot.py and its test
 )
 
+# --only exosim: exosim's packages; CVODE as below.
+EXOSIM_PACKAGES=(build-essential cmake libeigen3-dev libyaml-cpp-dev libcli11-dev)
+
+only=""
+while [[ $# -gt 0 ]]; do
+  case $1 in
+    --only) [[ $# -ge 2 ]] || die "--only needs a target (exosim)"; only=$2; shift 2 ;;
+    --only=*) only=${1#--only=}; shift ;;
+    -h|--help) sed -n '2,20p' "${BASH_SOURCE[0]}"; exit 0 ;;
+    *) die "unknown argument '$1' (usage: bash tools/setup.sh [--only exosim])" ;;
+  esac
+done
+[[ -z "$only" || "$only" == exosim ]] || die "--only takes exosim, not '$only'"
+
 installed() { [[ "$(dpkg-query -W -f='${db:Status-Status}' "$1" 2>/dev/null)" == installed ]]; }
+
+setup_start=$SECONDS
+cmake_args=()
+cvode_headers=""  # --only exosim without libsundials-dev: where its headers are unpacked
+if [[ -n "$only" ]]; then
+  PACKAGES=("${EXOSIM_PACKAGES[@]}")
+  if [[ "${EXODYN_SKIP_PACKAGES:-0}" == 1 ]] || installed libsundials-dev; then
+    PACKAGES+=(libsundials-dev)
+  else
+    PACKAGES+=(libsundials-cvode6)  # libsundials_cvode.so.6 holds every module exosim uses
+    cvode_headers=build/_deps/libsundials-dev
+  fi
+fi
 
 if [[ "${EXODYN_SKIP_PACKAGES:-0}" == 1 ]]; then
   say "EXODYN_SKIP_PACKAGES=1: not checking system packages"
@@ -55,7 +90,10 @@ else
     say "apt-get update"
     "${sudo[@]}" env DEBIAN_FRONTEND=noninteractive apt-get update -q
     say "apt-get install -y --no-install-recommends ${missing[*]}"
-    "${sudo[@]}" env DEBIAN_FRONTEND=noninteractive apt-get install -y -q --no-install-recommends "${missing[@]}"
+    # --force-unsafe-io: dpkg does not sync every file it unpacks (as in Debian's container
+    # images); most of a fresh install's time is otherwise spent waiting for the disk.
+    "${sudo[@]}" env DEBIAN_FRONTEND=noninteractive apt-get install -y -q --no-install-recommends \
+      -o Dpkg::Options::=--force-unsafe-io "${missing[@]}"
     for p in "${missing[@]}"; do installed "$p" || die "package $p is still not installed"; done
     say "packages installed in $((SECONDS - start)) s"
   fi
@@ -63,10 +101,37 @@ fi
 
 for tool in cmake c++; do command -v "$tool" >/dev/null || die "$tool not found on PATH"; done
 
+if [[ -n "$cvode_headers" ]]; then
+  if [[ ! -f "$cvode_headers/usr/include/cvode/cvode.h" ]]; then
+    start=$SECONDS
+    mkdir -p build/_deps/download
+    rm -f build/_deps/download/libsundials-dev_*.deb
+    say "apt-get download libsundials-dev (its headers only, into $cvode_headers)"
+    (cd build/_deps/download && apt-get download -q libsundials-dev) ||
+      die "apt-get download libsundials-dev failed (run apt-get update, or install libsundials-dev)"
+    rm -rf "$cvode_headers"
+    dpkg-deb -x build/_deps/download/libsundials-dev_*.deb "$cvode_headers"
+    say "CVODE headers unpacked in $((SECONDS - start)) s"
+  fi
+  cmake_args+=("-DEXODYN_CVODE_INCLUDE_DIR=$(pwd)/$cvode_headers/usr/include")
+fi
+
 jobs=$(nproc 2>/dev/null || echo 2)
 start=$SECONDS
-say "cmake -S . -B build -DCMAKE_BUILD_TYPE=Release"
-cmake -S . -B build -DCMAKE_BUILD_TYPE=Release
-say "cmake --build build -j$jobs"
-cmake --build build -j"$jobs"
-say "built in $((SECONDS - start)) s"
+if [[ -n "$only" ]]; then
+  # A fresh build/ gets exosim alone; an existing one keeps its configuration.
+  if [[ ! -f build/CMakeCache.txt ]]; then
+    cmake_args+=(-DEXODYN_BUILD_TESTS=OFF -DEXODYN_BUILD_BENCH=OFF)
+  fi
+  build_args=(--target exosim)
+else
+  cmake_args+=(-DEXODYN_BUILD_TESTS=ON -DEXODYN_BUILD_BENCH=ON)
+  build_args=()
+fi
+say "cmake -S . -B build -DCMAKE_BUILD_TYPE=Release ${cmake_args[*]}"
+cmake -S . -B build -DCMAKE_BUILD_TYPE=Release "${cmake_args[@]}"
+configured=$SECONDS
+say "cmake --build build -j$jobs ${build_args[*]}"
+cmake --build build -j"$jobs" "${build_args[@]}"
+say "configured in $((configured - start)) s, built in $((SECONDS - configured)) s${only:+ (only $only)}"
+say "setup took $((SECONDS - setup_start)) s in all"

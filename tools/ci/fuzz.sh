@@ -40,11 +40,14 @@ if [[ "$cxx" == clang++-14 ]]; then
 fi
 command -v "$cxx" >/dev/null || ci_die "$cxx not found"
 
-ci_say "configure $build: CXX=$cxx, EXODYN_BUILD_FUZZERS=ON (fuzzer-no-link,address,undefined), -O1 -g"
-cmake -S . -B "$build" -DCMAKE_CXX_COMPILER="$cxx" -DCMAKE_BUILD_TYPE=Debug "-DCMAKE_CXX_FLAGS=-O1 -g" \
+# Line tables suffice for the sanitizers' file:line (-gline-tables-only; full -g costs build time).
+if [[ "$cxx" == *clang* ]]; then debug=-gline-tables-only; else debug=-g1; fi
+ci_say "configure $build: CXX=$cxx, EXODYN_BUILD_FUZZERS=ON (fuzzer-no-link,address,undefined), -O1 $debug"
+cmake -S . -B "$build" -DCMAKE_CXX_COMPILER="$cxx" -DCMAKE_BUILD_TYPE=Debug "-DCMAKE_CXX_FLAGS=-O1 $debug" \
   -DEXODYN_BUILD_FUZZERS=ON -DEXODYN_BUILD_TESTS=OFF -DEXODYN_WITH_SIM=OFF -DEXODYN_BUILD_BENCH=OFF
-ci_say "build (-j$jobs)"
-cmake --build "$build" -j"$jobs"
+# Only the fuzzers and what they link (exosim_core), not exosim itself.
+ci_say "build --target exodyn_fuzzers (-j$jobs)"
+cmake --build "$build" -j"$jobs" --target exodyn_fuzzers
 ci_say "built in $(ci_duration $((SECONDS - start)))"
 
 # A failing fuzzer leaves its input in artifacts/; print it readably (and as hex).

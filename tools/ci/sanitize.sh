@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # tools/ci/sanitize.sh: builds the whole project with AddressSanitizer and
 # UndefinedBehaviorSanitizer into build-sanitize/ and runs the test suite there
-# (ctest -LE bench: everything but the benchmarks, which are built but not run).
+# (ctest -LE bench: everything but the benchmarks, which are not built here).
 #
 #   bash tools/ci/sanitize.sh
 #
@@ -9,7 +9,7 @@
 # fuzzing step needs too, and libomp-14-dev, for SUNDIALS' CMake package): it compiles this project about twice as fast as g++ 12 with the
 # sanitizers on, which keeps the step within CI's time. EXODYN_SANITIZE_CXX=g++ works too.
 # Flags: -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer,
-# -O1 -g (build type Debug, so assertions, Eigen's included, stay on) and
+# -O1 -gline-tables-only (g++: -g1) (build type Debug, so assertions, Eigen's included, stay on) and
 # -D_GLIBCXX_ASSERTIONS (bounds-checked standard containers). Any sanitizer report ends the
 # test that triggers it (halt_on_error, no recovery), so it fails. LeakSanitizer is on.
 # The install.* tests build their downstream projects (tests/install/consumer,
@@ -26,7 +26,10 @@ source tools/ci/lib.sh
 build=${EXODYN_SANITIZE_BUILD_DIR:-build-sanitize}
 cxx=${EXODYN_SANITIZE_CXX:-clang++-14}
 jobs=${EXODYN_SANITIZE_JOBS:-$(nproc 2>/dev/null || echo 2)}
-flags="-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer -O1 -g -D_GLIBCXX_ASSERTIONS"
+# Line tables are all a sanitizer report needs for file:line (-gline-tables-only; g++: -g1);
+# full debug info (-g) would cost a good part of the build's time. Reproduce with -g by hand.
+if [[ "$cxx" == *clang* ]]; then debug=-gline-tables-only; else debug=-g1; fi
+flags="-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer -O1 $debug -D_GLIBCXX_ASSERTIONS"
 
 export ASAN_OPTIONS=detect_leaks=1:detect_stack_use_after_return=1:check_initialization_order=1:strict_init_order=1:halt_on_error=1
 export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
@@ -38,7 +41,9 @@ if [[ "$cxx" == clang++-14 ]]; then
 fi
 command -v "$cxx" >/dev/null || ci_die "$cxx not found"
 ci_say "configure $build: CXX=$cxx, Debug, CMAKE_CXX_FLAGS='$flags'"
-cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_COMPILER="$cxx" "-DCMAKE_CXX_FLAGS=$flags"
+# The benchmarks are not run here (ctest -LE bench): not built either (EXODYN_BUILD_BENCH=OFF).
+cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_COMPILER="$cxx" "-DCMAKE_CXX_FLAGS=$flags" \
+  -DEXODYN_BUILD_BENCH=OFF
 ci_say "build (-j$jobs)"
 cmake --build "$build" -j"$jobs"
 built=$SECONDS

@@ -1,0 +1,38 @@
+# Fallback for exodyn::sim when SUNDIALS' CMake package (SUNDIALSConfig.cmake) is not
+# installed: finds CVODE 6's headers and its library directly. libsundials_cvode bundles the
+# modules exodyn::sim uses (serial vector, dense matrix and linear solver, fixed-point
+# nonlinear solver), so each SUNDIALS::<component> of EXODYN_SUNDIALS_COMPONENTS becomes an
+# imported target for that one library.
+#
+# tools/setup.sh --only exosim relies on it: on Debian it installs the runtime package
+# libsundials-cvode6 and unpacks the headers of libsundials-dev under build/_deps/ without
+# installing that package, whose dependencies (MPI, PETSc, hypre, gfortran: about 190
+# packages) exosim does not use. Hints: EXODYN_CVODE_INCLUDE_DIR, EXODYN_CVODE_LIBRARY.
+# An installed exodyn built this way still needs the full SUNDIALS package for
+# find_package(exodyn COMPONENTS sim).
+#
+# Sets SUNDIALS_FOUND and SUNDIALS_VERSION.
+find_path(EXODYN_CVODE_INCLUDE_DIR NAMES cvode/cvode.h sundials/sundials_config.h
+          DOC "Directory holding cvode/cvode.h (SUNDIALS 6)")
+find_library(EXODYN_CVODE_LIBRARY NAMES sundials_cvode libsundials_cvode.so.6
+             DOC "libsundials_cvode (SUNDIALS 6)")
+set(SUNDIALS_FOUND FALSE)
+if(EXODYN_CVODE_INCLUDE_DIR AND EXODYN_CVODE_LIBRARY
+   AND EXISTS "${EXODYN_CVODE_INCLUDE_DIR}/sundials/sundials_config.h")
+  file(STRINGS "${EXODYN_CVODE_INCLUDE_DIR}/sundials/sundials_config.h" _exodyn_sundials_version
+       REGEX "^#define SUNDIALS_VERSION \"[0-9.]+\"")
+  if(_exodyn_sundials_version MATCHES "\"(([0-9]+)\\.[0-9.]+)\"" AND CMAKE_MATCH_2 EQUAL 6)
+    set(SUNDIALS_VERSION "${CMAKE_MATCH_1}")
+    set(SUNDIALS_FOUND TRUE)
+    foreach(_exodyn_component IN LISTS EXODYN_SUNDIALS_COMPONENTS)
+      if(NOT TARGET SUNDIALS::${_exodyn_component})
+        add_library(SUNDIALS::${_exodyn_component} UNKNOWN IMPORTED)
+        set_target_properties(SUNDIALS::${_exodyn_component} PROPERTIES
+          IMPORTED_LOCATION "${EXODYN_CVODE_LIBRARY}"
+          INTERFACE_INCLUDE_DIRECTORIES "${EXODYN_CVODE_INCLUDE_DIR}")
+      endif()
+    endforeach()
+    message(STATUS "exodyn::sim: SUNDIALS ${SUNDIALS_VERSION} CVODE from ${EXODYN_CVODE_INCLUDE_DIR} "
+                   "and ${EXODYN_CVODE_LIBRARY} (no SUNDIALSConfig.cmake)")
+  endif()
+endif()
