@@ -8,6 +8,20 @@
 
 namespace exodyn {
 
+/// When DataTpl allocates its dense workspace, the 3n × 3n mass matrix M and its Cholesky
+/// factor llt (docs/api.md, "Data"): only massMatrix, computeAllTerms, forwardDynamics and
+/// the simulator's dense path use them; every other algorithm is O(n) in time and memory.
+enum class DenseWorkspace {
+  Auto,      ///< Eager up to kDenseEagerLinks links, OnDemand above (the default)
+  Eager,     ///< allocated by the constructor: no algorithm allocates afterwards
+  OnDemand,  ///< empty (data.M.size() == 0) until the first dense algorithm sizes it
+};
+
+/// Up to this many links DenseWorkspace::Auto allocates M with the rest of Data (at most
+/// 384 × 384 doubles, 1.2 MB): the range in which the dense forward dynamics is
+/// allocation-free anyway.
+constexpr int kDenseEagerLinks = 128;
+
 /// Everything the algorithms compute, preallocated once from a model, so that
 /// every algorithm runs without heap allocation afterwards (docs/api.md).
 ///
@@ -51,21 +65,40 @@ struct DataTpl {
   /// forward dynamics.
   Eigen::ComputationInfo mass_factor_info = Eigen::Success;
 
-  MatrixQ M;  ///< mass matrix (mass_matrix.hpp)
+  /// Mass matrix (mass_matrix.hpp). Dynamic size: empty until massMatrix / computeAllTerms /
+  /// forwardDynamics first sizes it when the workspace is on demand (DenseWorkspace).
+  MatrixQ M;
   VectorQ coriolis, gravity, elastic, damping, h;  ///< terms of h(q, q̇)
   VectorQ tau;  ///< output of inverseDynamics
   VectorQ qdd;  ///< output of forwardDynamics
-  Eigen::LLT<MatrixQ> llt;  ///< Cholesky factor of M (forwardDynamics)
+  Eigen::LLT<MatrixQ> llt;  ///< Cholesky factor of M (forwardDynamics; sized with M or at its first use)
 
   /// True when this workspace was made for `model` (same number of links). The algorithms
   /// assert it in debug builds (EXODYN_ASSERT).
   bool fits(const Model& model) const { return u.cols() == model.nlinks(); }
 
+  /// True when this workspace holds a dense M for `model` (always for a fixed size).
+  bool hasDense(const Model& model) const { return M.rows() == model.nq(); }
+
+  /// Sizes the dense workspace (M, zero) if it is not yet: the one allocation of an on-demand
+  /// workspace, made by the first dense algorithm (massMatrixFromFrames).
+  void allocateDense(const Model& model) {
+    if (!hasDense(model)) M.setZero(model.nq(), model.nq());
+  }
+
   // The factor is constructed in place at its size (LLT(Index) preallocates; assigning one
-  // would copy its not-yet-set info()).
-  explicit DataTpl(const Model& model) : llt(model.nq()) { resize(model.nlinks()); }
+  // would copy its not-yet-set info()); on demand it is sized by its first compute().
+  explicit DataTpl(const Model& model, DenseWorkspace dense = DenseWorkspace::Auto)
+      : llt(eager(model, dense) ? model.nq() : 0) {
+    resize(model.nlinks());
+    if (eager(model, dense)) M.setZero(model.nq(), model.nq());
+  }
 
  private:
+  static bool eager(const Model& model, DenseWorkspace dense) {
+    return N != Eigen::Dynamic || dense == DenseWorkspace::Eager ||
+           (dense == DenseWorkspace::Auto && model.nlinks() <= kDenseEagerLinks);
+  }
   void resize(int n) {
     for (VectorN* v : {&cos_phi, &sin_phi, &cos_psi, &sin_psi, &length}) v->setZero(n);
     for (Matrix3N* m : {&u, &e_phi, &e_psi, &joint, &distal, &com, &joint_velocity,
@@ -74,7 +107,6 @@ struct DataTpl {
       m->setZero(3, n);
     fd_pivot_inv.setZero(3, 3 * n);
     fd_coupling.setZero(3, 3 * n);
-    M.setZero(3 * n, 3 * n);
     for (VectorQ* v : {&coriolis, &gravity, &elastic, &damping, &h, &tau, &qdd}) v->setZero(3 * n);
   }
 };

@@ -18,6 +18,7 @@ namespace exodyn {
 template <typename Scalar, int N>
 const typename DataTpl<Scalar, N>::MatrixQ& massMatrixFromFrames(const ModelTpl<Scalar, N>& model,
                                                                 DataTpl<Scalar, N>& data) {
+  data.allocateDense(model);  // an on-demand workspace: its one allocation (data.hpp)
   auto& M = data.M;
   M.setZero();
   for (int j = 0; j < model.nlinks(); ++j) {

@@ -4,7 +4,9 @@
 
 #include <Eigen/Eigenvalues>
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <set>
 #include <string>
 #include <type_traits>
@@ -52,11 +54,21 @@ struct ModelIssue {
 
 namespace detail {
 
-/// Smallest eigenvalue of D^{-1/2} M D^{-1/2} (D = diag M) at a fixed generic pose, and the
-/// corresponding eigenvector; the scaling makes the test independent of units.
+/// The regularity check of docs/model.md §9 ("scaled pivot test"), O(n) at one generic pose:
+/// the rod-system matrix K' of factorMass (rule O1, distal-point coordinates; M = Bᵀ K B with
+/// B invertible away from cos ψ = 0 and l = 0) is factored leaves to root (rule O2), and each
+/// 3×3 pivot D_i is measured by its smallest eigenvalue relative to the mean diagonal of its
+/// block of K' before elimination (both in kg, so the ratio is unit-free). Returns the
+/// smallest ratio; 0 when a block of K' is zero. When the first pivot found below `tol`
+/// (leaves to root) is, `involved` gets the links whose rod moves in the null motion: the null
+/// vector w of D_k carried into k's subtree by back substitution (v_c = −D_c⁻¹ C_c v_parent),
+/// zero elsewhere. K' is positive semidefinite, so this padded vector is an exact null
+/// vector of K' (xᵀ K' x = 0 implies K' x = 0), hence of M.
 template <typename Scalar, int N>
-Scalar scaledMinEigen(const ModelTpl<Scalar, N>& model, int pose, Eigen::VectorXd* null) {
-  DataTpl<Scalar, N> data(model);
+double scaledMinPivot(const ModelTpl<Scalar, N>& model, int pose, double tol,
+                      std::vector<int>* involved) {
+  using Matrix3 = Eigen::Matrix3d;
+  DataTpl<Scalar, N> data(model, DenseWorkspace::OnDemand);
   const int n = model.nlinks();
   typename DataTpl<Scalar, N>::VectorQ q(3 * n);
   for (int i = 0; i < n; ++i) {
@@ -64,19 +76,71 @@ Scalar scaledMinEigen(const ModelTpl<Scalar, N>& model, int pose, Eigen::VectorX
     q[model.idxPsi(i)] = Scalar(0.21 + 0.13 * ((i + 2 * pose) % 5) - 0.9 * pose);
     q[model.idxLength(i)] = model.link(i).rest_length;
   }
-  massMatrix(model, data, q);
-  Eigen::MatrixXd M = data.M.template cast<double>();
-  Eigen::VectorXd d = M.diagonal();
-  for (int k = 0; k < d.size(); ++k) {
-    if (!(d[k] > 0)) {  // a zero diagonal element: that coordinate has no inertia at all
-      if (null) *null = Eigen::VectorXd::Unit(d.size(), k);
-      return Scalar(0);
+  computeFrames(model, data, q);
+  // O1: the blocks of K' (as in factorMass), in double.
+  std::vector<Matrix3> D(static_cast<std::size_t>(n), Matrix3::Zero()),
+      C(static_cast<std::size_t>(n), Matrix3::Zero());
+  for (int i = 0; i < n; ++i) {
+    const auto& L = model.link(i);
+    const double l = double(data.length[i]);
+    const Eigen::Vector3d u = data.u.col(i).template cast<double>();
+    const Matrix3 P = double(L.inertia) / (l * l) * (Matrix3::Identity() - u * u.transpose());
+    const double nn = double(L.com_ratio), mm = double(L.mass), rest = 1.0 - nn;
+    D[std::size_t(i)] += P;
+    D[std::size_t(i)].diagonal().array() += mm * nn * nn;
+    const int p = model.parent(i);
+    if (p != kBase) {
+      D[std::size_t(p)] += P;
+      D[std::size_t(p)].diagonal().array() += mm * rest * rest;
+      C[std::size_t(i)] = -P;
+      C[std::size_t(i)].diagonal().array() += mm * nn * rest;
     }
-    d[k] = 1.0 / std::sqrt(d[k]);
   }
-  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(d.asDiagonal() * M * d.asDiagonal());
-  if (null) *null = es.eigenvectors().col(0);
-  return Scalar(es.eigenvalues()[0]);
+  std::vector<double> scale(static_cast<std::size_t>(n));
+  for (int i = 0; i < n; ++i) scale[std::size_t(i)] = D[std::size_t(i)].trace() / 3;
+  // O2 with the pivots kept (D[i] becomes D_i), and their inverses.
+  std::vector<Matrix3> inv(static_cast<std::size_t>(n), Matrix3::Zero());
+  double worst = std::numeric_limits<double>::infinity();
+  for (int i = n - 1; i >= 0; --i) {
+    const std::size_t k = std::size_t(i);
+    Eigen::SelfAdjointEigenSolver<Matrix3> es;
+    es.computeDirect(D[k]);
+    const double ratio = scale[k] > 0 ? std::max(0.0, es.eigenvalues()[0]) / scale[k] : 0.0;
+    worst = std::min(worst, ratio);
+    if (ratio < tol) {
+      if (involved) {
+        // The null motion in distal-point velocities v, then the rods r_c = v_c − v_parent.
+        std::vector<Eigen::Vector3d> v(static_cast<std::size_t>(n), Eigen::Vector3d::Zero());
+        std::vector<char> in(static_cast<std::size_t>(n), 0);
+        v[k] = es.eigenvectors().col(0);
+        in[k] = 1;
+        for (int c = i + 1; c < n; ++c) {
+          const int p = model.parent(c);
+          if (p == kBase || !in[std::size_t(p)]) continue;
+          in[std::size_t(c)] = 1;
+          v[std::size_t(c)] = -(inv[std::size_t(c)] * (C[std::size_t(c)] * v[std::size_t(p)]));
+        }
+        std::vector<double> rod(static_cast<std::size_t>(n), 0.0);
+        double big = 0;
+        for (int c = i; c < n; ++c) {
+          if (!in[std::size_t(c)]) continue;
+          const int p = model.parent(c);
+          const Eigen::Vector3d r =
+              v[std::size_t(c)] - (p != kBase && in[std::size_t(p)] ? v[std::size_t(p)] : Eigen::Vector3d::Zero());
+          rod[std::size_t(c)] = r.norm();
+          big = std::max(big, rod[std::size_t(c)]);
+        }
+        involved->clear();
+        for (int c = 0; c < n; ++c)
+          if (rod[std::size_t(c)] > 1e-6 * big) involved->push_back(c);
+      }
+      return 0.0;  // a singular pivot: no inverse to carry on with
+    }
+    inv[k] = D[k].inverse();
+    const int p = model.parent(i);
+    if (p != kBase) D[std::size_t(p)] -= C[k] * inv[k] * C[k];
+  }
+  return worst;
 }
 
 }  // namespace detail
@@ -168,17 +232,14 @@ std::vector<ModelIssue> validate(const ModelTpl<Scalar, N>& model) {
     }
   if (named) return out;
   // Otherwise: singular at two unrelated generic poses means singular everywhere
-  // (the determinant is analytic in q); report the links the null vector involves.
-  Eigen::VectorXd null;
+  // (the determinant is analytic in q); report the links of the null motion (§9, the scaled
+  // pivot test, O(n)).
+  std::vector<int> null_links;
   const double tol = 1e-10;
-  if (double(detail::scaledMinEigen(model, 0, nullptr)) < tol &&
-      double(detail::scaledMinEigen(model, 1, &null)) < tol) {
+  if (detail::scaledMinPivot(model, 0, tol, nullptr) < tol &&
+      detail::scaledMinPivot(model, 1, tol, &null_links) < tol) {
     std::string involved;
-    for (int i = 0; i < n; ++i) {
-      const double w = std::abs(null[model.idxPhi(i)]) + std::abs(null[model.idxPsi(i)]) +
-                       std::abs(null[model.idxLength(i)]);
-      if (w > 1e-6) involved += (involved.empty() ? "" : ", ") + linkLabel(i, model.link(i).name);
-    }
+    for (int i : null_links) involved += (involved.empty() ? "" : ", ") + linkLabel(i, model.link(i).name);
     plain(-1, "links",
           "the mass matrix is singular in every pose (a motion of " + involved +
               " moves no mass: check com_ratio 0 together with inertia 0)",

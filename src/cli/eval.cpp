@@ -4,6 +4,7 @@
 
 #include <exodyn/dynamics.hpp>
 #include <exodyn/energy.hpp>
+#include <exodyn/rules/mass.hpp>
 
 #include "json.hpp"
 
@@ -28,7 +29,8 @@ std::string firstNonFinite(const std::string& name, const Eigen::MatrixXd& v) {
 
 }  // namespace
 
-std::optional<EvalResult> evaluate(const Config& config, Diagnostics& diag) {
+std::optional<EvalResult> evaluate(const Config& config, Diagnostics& diag,
+                                   const EvalOptions& options) {
   const exodyn::Model& model = config.model;
   const int n = model.nlinks();
   const KeyPath links = KeyPath().key("links");
@@ -54,15 +56,34 @@ std::optional<EvalResult> evaluate(const Config& config, Diagnostics& diag) {
   r.q = config.q;
   r.qd = config.qd;
   r.Q = config.Q;
-  exodyn::Data data(model);
-  exodyn::computeAllTerms(model, data, config.q, config.qd);  // the frames once, every term
-  r.M = data.M;
+  // The dense workspace only when M is wanted: at 10,000 links it would take 15 GB.
+  exodyn::Data data(model, options.mass_matrix ? exodyn::DenseWorkspace::Eager
+                                               : exodyn::DenseWorkspace::OnDemand);
+  r.has_M = options.mass_matrix;
+  if (options.mass_matrix) {
+    exodyn::computeAllTerms(model, data, config.q, config.qd);  // the frames once, every term
+    r.M = data.M;
+    r.M_diagonal = r.M.diagonal();
+  } else {
+    exodyn::computeFrames(model, data, config.q);
+    exodyn::biasFromFrames(model, data, config.qd);
+    r.M_diagonal.resize(3 * n);
+    for (int i = 0; i < n; ++i) {
+      const exodyn::rules::MassDiagonal<double> d = exodyn::rules::massDiagonal(
+          model.muDiag(i), model.link(i).inertia, data.length[i], data.cos_psi[i]);  // M3
+      r.M_diagonal[model.idxPhi(i)] = d.phi;
+      r.M_diagonal[model.idxPsi(i)] = d.psi;
+      r.M_diagonal[model.idxLength(i)] = d.length;
+    }
+  }
   r.coriolis = data.coriolis;
   r.gravity = data.gravity;
   r.elastic = data.elastic;
   r.damping = data.damping;
-  r.qdd = exodyn::forwardDynamics(model, data, config.q, config.qd, config.Q);
-  if (data.llt.info() != Eigen::Success) {
+  r.qdd = options.mass_matrix
+              ? exodyn::forwardDynamics(model, data, config.q, config.qd, config.Q)
+              : exodyn::forwardDynamicsRecursive(model, data, config.q, config.qd, config.Q);
+  if (data.mass_factor_info != Eigen::Success) {
     diag.error(config.marks.find(links), links,
                "the mass matrix is not positive definite at the initial state, so the "
                "accelerations are undefined");
@@ -72,7 +93,7 @@ std::optional<EvalResult> evaluate(const Config& config, Diagnostics& diag) {
   r.potential_energy = exodyn::potentialEnergy(model, data, config.q);
 
   const std::pair<const char*, Eigen::MatrixXd> all[] = {
-      {"M", r.M},
+      {"M", r.has_M ? r.M : Eigen::MatrixXd(r.M_diagonal)},
       {"coriolis", r.coriolis},
       {"gravity", r.gravity},
       {"elastic", r.elastic},
@@ -99,7 +120,7 @@ std::string evalJson(const EvalResult& r) {
       .add("coordinates", JsonWriter::array(r.coordinates))
       .add("q", JsonWriter::array(r.q))
       .add("qd", JsonWriter::array(r.qd))
-      .add("M", JsonWriter::matrix(r.M, 2))
+      .add("M", r.has_M ? JsonWriter::matrix(r.M, 2) : std::string("null"))
       .add("coriolis", JsonWriter::array(r.coriolis))
       .add("gravity", JsonWriter::array(r.gravity))
       .add("elastic", JsonWriter::array(r.elastic))

@@ -18,18 +18,37 @@ struct EvalResult {
   int n = 0;
   std::vector<std::string> coordinates;
   Eigen::VectorXd q, qd;
+  bool has_M = false;        ///< M computed (EvalOptions::mass_matrix); else M is empty
   Eigen::MatrixXd M;
+  Eigen::VectorXd M_diagonal;  ///< always: M's diagonal, O(n) (rule M3)
   Eigen::VectorXd coriolis, gravity, elastic, damping, Q, qdd;
   double kinetic_energy = 0, potential_energy = 0;
 };
+
+/// Up to this many links `eval` prints the dense M (and checks M by dense Cholesky, as
+/// forwardDynamics); above, M is printed only with --mass-matrix (docs/config.md, "exosim eval").
+constexpr int kEvalDenseLinks = 100;
+
+struct EvalOptions {
+  /// Form the dense 3n x 3n M, and compute qdd by its Cholesky factor (forwardDynamics).
+  /// Otherwise everything is O(n): qdd by forwardDynamicsRecursive, only M's diagonal.
+  bool mass_matrix = true;
+};
+
+/// The default for a model of n links: the dense M up to kEvalDenseLinks links.
+inline EvalOptions evalOptionsFor(int n, bool force_mass_matrix = false) {
+  return EvalOptions{force_mass_matrix || n <= kEvalDenseLinks};
+}
 
 /// Evaluates the terms with exodyn (computeAllTerms, forwardDynamics, kineticEnergy,
 /// potentialEnergy). Reports into `diag`, and returns
 /// nullopt, when the state admits no answer: a link vertical (cos psi = 0, where the mass
 /// matrix is singular), M not positive definite, or any result not finite.
-std::optional<EvalResult> evaluate(const Config& config, Diagnostics& diag);
+std::optional<EvalResult> evaluate(const Config& config, Diagnostics& diag,
+                                   const EvalOptions& options = EvalOptions{});
 
-/// The JSON object of docs/config.md (one object, newline-terminated).
+/// The JSON object of docs/config.md (one object, newline-terminated); "M" is null when
+/// not computed.
 std::string evalJson(const EvalResult& r);
 
 }  // namespace exosim

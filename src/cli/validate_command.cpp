@@ -77,7 +77,7 @@ Summary summarize(const Config& cfg, const EvalResult& ev) {
     a.isolated_mass = exodyn::rules::muDiag(l.mass, l.com_ratio, 0.0);  // M1 of the link alone
     a.isolated_omega = std::sqrt(a.k / a.isolated_mass);  // inf for com_ratio 0
     const int r = m.idxLength(i);
-    a.mass = ev.M(r, r);
+    a.mass = ev.M_diagonal[r];
     a.omega = std::sqrt(a.k / a.mass);
     if (s.fastest < 0 || a.omega > s.modes[static_cast<std::size_t>(s.fastest)].omega)
       s.fastest = static_cast<int>(s.modes.size());
@@ -298,7 +298,7 @@ int runValidate(const ValidateArgs& args) {
   if (args.config.print_config) return writeStdout(effectiveConfigYaml(*cfg));
   // What eval rejects (a vertical link, M not positive definite) is invalid here too.
   Diagnostics diag(cfg->source);
-  const std::optional<EvalResult> ev = evaluate(*cfg, diag);
+  const std::optional<EvalResult> ev = evaluate(*cfg, diag, evalOptionsFor(cfg->nlinks()));
   if (!ev) {
     diag.print(std::cerr);
     return kExitUsage;

@@ -129,3 +129,23 @@ TEST_CASE("no allocation in the simulator's right-hand side after setup", "[allo
     CHECK(std::isfinite(e));
   }
 }
+
+TEST_CASE("an on-demand dense workspace allocates at the first dense call only", "[allocations]") {
+  const auto model = exotest::makeModel(exotest::chainParents(200), 5);  // above kDenseEagerLinks
+  exodyn::Data data(model);
+  const auto s = exotest::randomState(model, 5);
+  {
+    Counting c;  // the O(n) algorithms never size the dense workspace
+    exodyn::forwardDynamicsRecursive(model, data, s.q, s.qd, s.Q);
+    exodyn::inverseDynamics(model, data, s.q, s.qd, s.qdd);
+    exodyn::bias(model, data, s.q, s.qd);
+    CHECK(c.stop() == 0);
+    CHECK(data.M.size() == 0);
+  }
+  exodyn::massMatrix(model, data, s.q);  // the first dense call sizes M
+  REQUIRE(data.hasDense(model));
+  Counting c;
+  exodyn::massMatrix(model, data, s.q);
+  exodyn::computeAllTerms(model, data, s.q, s.qd);
+  CHECK(c.stop() == 0);
+}
