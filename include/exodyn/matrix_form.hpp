@@ -28,14 +28,20 @@ struct VelocityMatricesTpl {
     for (Matrix* m : {&D, &E, &G, &H, &F}) m->setZero(model.nq(), model.nlinks());
   }
 
-  /// The coriolis vector from the matrices and the rates.
+  /// The coriolis vector from the matrices and the rates (the rate products of each link by
+  /// rules::rateProducts).
   template <typename TangentVector>
   Eigen::Matrix<Scalar, dofsOf(N), 1> apply(const ModelTpl<Scalar, N>& model,
                                             const Eigen::MatrixBase<TangentVector>& qd) const {
     const int n = model.nlinks();
-    const auto fd = qd.segment(0, n), pd = qd.segment(n, n), ld = qd.segment(2 * n, n);
-    return D * fd.cwiseAbs2() + E * pd.cwiseAbs2() + Scalar(2) * (G * fd.cwiseProduct(pd)) +
-           Scalar(2) * (H * ld.cwiseProduct(fd)) + Scalar(2) * (F * ld.cwiseProduct(pd));
+    Eigen::Matrix<Scalar, N, 5> p(n, 5);
+    for (int j = 0; j < n; ++j) {
+      const rules::RateProducts<Scalar> r = rules::rateProducts(
+          Scalar(qd[model.idxPhi(j)]), Scalar(qd[model.idxPsi(j)]), Scalar(qd[model.idxLength(j)]));
+      for (int v = 0; v < 5; ++v) p(j, v) = r.p[v];
+    }
+    return D * p.col(rules::kD) + E * p.col(rules::kE) + G * p.col(rules::kG) + H * p.col(rules::kH) +
+           F * p.col(rules::kF);
   }
 };
 

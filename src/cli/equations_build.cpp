@@ -151,14 +151,9 @@ class Builder {
   /// The rate product that multiplies velocity matrix v in column j in the matrix form
   /// (docs/model.md §4.3), with its factor 2.
   static Ex rateProduct(int v, int j) {
-    const Ex fd = expr::sym(Sym::PhiRate, j), pd = expr::sym(Sym::PsiRate, j), ld = expr::sym(Sym::LengthRate, j);
-    switch (v) {
-      case kD: return expr::power(fd, 2);
-      case kE: return expr::power(pd, 2);
-      case kG: return expr::mul({expr::num(2), fd, pd});
-      case kH: return expr::mul({expr::num(2), ld, fd});
-      default: return expr::mul({expr::num(2), ld, pd});
-    }
+    const Symbolic fd = Symbolic::symbol(Sym::PhiRate, j), pd = Symbolic::symbol(Sym::PsiRate, j),
+                   ld = Symbolic::symbol(Sym::LengthRate, j);
+    return exodyn::rules::rateProducts(fd, pd, ld).p[v].ex();
   }
 
   /// The equations written out: M q̈ (own block first, as (13)–(15) order them), then the

@@ -46,6 +46,19 @@ AngleTerms<S> rotaryVelocityTerms(const S& inertia, const S& cos_psi, const S& s
 /// The columns of the matrix form: coriolis = D φ̇² + E ψ̇² + 2 G (φ̇ψ̇) + 2 H (l̇φ̇) + 2 F (l̇ψ̇).
 enum VelocityMatrix { kD = 0, kE = 1, kG = 2, kH = 3, kF = 4 };
 
+/// The rate products of link j that multiply column j of D, E, G, H, F, with their factor 2:
+/// (φ̇², ψ̇², 2 φ̇ψ̇, 2 l̇φ̇, 2 l̇ψ̇), indexed by VelocityMatrix.
+template <typename S>
+struct RateProducts {
+  S p[5];
+};
+
+template <typename S>
+RateProducts<S> rateProducts(const S& phi_rate, const S& psi_rate, const S& length_rate) {
+  const S &fd = phi_rate, &pd = psi_rate, &ld = length_rate;
+  return {{fd * fd, pd * pd, S(2) * fd * pd, S(2) * ld * fd, S(2) * ld * pd}};
+}
+
 /// The elements of D, E, G, H, F in row (φ_i, ψ_i, l_i), column j: v[row][matrix].
 template <typename S>
 struct VelocityBlock {
