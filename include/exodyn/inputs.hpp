@@ -260,6 +260,20 @@ struct LinkInputs {
   LengthMode length_mode = LengthMode::Elastic;
   Signal axial_force;   ///< F_l [N] (elastic links)
   Signal delta_length;  ///< Δl(t) [m] (prescribed links)
+  /// The motors of the link's joint (docs/model.md §12, T1): joint_motor[k] is the torque
+  /// on axis k+1 of the joint between the link and its parent (an open-loop signal, or a PD
+  /// motor on the joint angle θ_{k+1}: τ = kp (θ_ref − θ) + kd (θ̇_ref − θ̇)) [N m]. The
+  /// second one of a hinge is not used.
+  Torque joint_motor[2];
+};
+
+/// A force F(t) = (fx, fy, fz) [N] in the world frame applied at a point of a link, the
+/// fraction `at` of its length from its proximal joint (1: the distal end), mapped by virtual
+/// work, Q = J_pointᵀ F (docs/model.md §12, X1).
+struct ExternalForce {
+  int link = 0;      ///< 0-based
+  double at = 1.0;   ///< in [0, 1]
+  Signal force[3];   ///< world-frame components [N]
 };
 
 }  // namespace exodyn

@@ -528,3 +528,192 @@ TEST_CASE("the O(n) and the dense right-hand sides agree, with and without presc
     }
   }
 }
+
+// ---- joint motors and external forces (issue 10 §1, §3; docs/simulation.md §2.4) -------
+
+namespace {
+
+/// A z-up leg: thigh on a left hip (flexion, abduction), shank on a knee hinge, foot on a
+/// knee-like hinge (a joint whose parent is not a root). Gravity −z.
+struct ZupLeg {
+  exodyn::Model model;
+  exodyn::Joints joints;
+  ZupLeg() : model(exotest::makeModel({-1, 0, 1}, 31)), joints(3) {
+    model.setGravity(Eigen::Vector3d(0, 0, -9.81));
+    joints.setJoint(0, exodyn::Joint::hip(exodyn::Side::Left));
+    joints.setJoint(1, exodyn::Joint::knee());
+    joints.setJoint(2, exodyn::Joint::hinge(exodyn::axes::hipFlexion(), exodyn::axes::down()));
+  }
+  /// (q, q̇) from joint angles θ (2 × 3) and rates, lengths at rest.
+  exotest::State state(const Eigen::Matrix<double, 2, 3>& th, const Eigen::Matrix<double, 2, 3>& thd) const {
+    exotest::State s;
+    s.q.setZero(model.nq());
+    s.qd.setZero(model.nq());
+    for (int i = 0; i < 3; ++i) s.q[model.idxLength(i)] = model.link(i).rest_length;
+    exodyn::JointData jd(model);
+    exodyn::configurationFromJointAngles(model, joints, jd, th, thd, s.q, s.qd);
+    return s;
+  }
+};
+
+const double kDeg = 3.14159265358979323846 / 180.0;
+
+}  // namespace
+
+TEST_CASE("joint motors and external forces close the energy balance", "[simulation][physics][joints]") {
+  ZupLeg leg;
+  std::vector<exodyn::LinkInputs> in(3);
+  in[0].joint_motor[0] = Torque::pd(Signal::sine(50 * kDeg, 10 * kDeg, 3.0, 0.0), 400.0, 20.0);
+  in[0].joint_motor[1] = Torque::open(Signal::sine(0.5, 2.0, 4.0, 0.3));
+  in[1].joint_motor[0] = Torque::pd(Signal::sine(25 * kDeg, 10 * kDeg, 3.0, 0.0), 200.0, 10.0);
+  in[1].joint_motor[1] = Torque::open(Signal::constant(7.0));  // a hinge's second: not a motor
+  in[2].joint_motor[0] = Torque::open(Signal::sine(0.0, 1.0, 5.0, 0.0));
+  in[2].axial_force = Signal::sine(0.0, 20.0, 15.0, 0.0);
+  in[1].length_mode = LengthMode::Prescribed;
+  in[1].delta_length = Signal::sine(0.0, 0.01, 6.0, 0.2);
+  std::vector<exodyn::ExternalForce> ext(1);
+  ext[0].link = 1;  // on the prescribed link: part of Q on its length
+  ext[0].at = 0.4;
+  ext[0].force[1] = Signal::sine(2.0, 10.0, 5.0, 1.0);
+  ext[0].force[2] = Signal::constant(10.0);
+  Eigen::Matrix<double, 2, 3> th, thd;
+  th << 50 * kDeg, 25 * kDeg, 10 * kDeg, 0.05, 0.0, 0.0;
+  thd.setZero();
+  const auto s = leg.state(th, thd);
+  for (bool dense : {false, true})
+    for (double rtol : {1e-6, 1e-9}) {
+      SimulationOptions o;
+      o.t_end = 2.0;
+      o.rtol = rtol;
+      o.atol = rtol * 1e-2;
+      exodyn::sim::Simulator sim(leg.model, in, leg.joints, ext, o);
+      sim.system().useDense(dense);
+      double E_scale = 0.0;
+      const auto r = sim.run(s.q, s.qd, [&](const exodyn::sim::SimulationSample& x) {
+        E_scale = std::max({E_scale, std::abs(x.T), std::abs(x.V), std::abs(x.work_in)});
+        return true;
+      });
+      INFO("dense " << dense << ", rtol " << rtol << ": " << r.message << "; residual " << r.max_energy_residual
+                    << " of scale " << E_scale << ", W_in " << r.work_in);
+      REQUIRE(r.ok());
+      CHECK(r.max_energy_residual <= 100 * rtol * E_scale);
+      std::vector<std::string> names;
+      for (const auto& w : r.work) names.push_back(w.name);
+      CHECK(names == std::vector<std::string>{"F_2", "Fa_3", "tau1_1", "tau2_1", "tau1_2", "tau1_3", "Fy_ext_1",
+                                              "Fz_ext_1"});
+      double motors = 0.0;
+      for (const auto& w : r.work) {
+        CHECK(w.positive >= 0.0);
+        CHECK(w.negative <= 0.0);
+        if (w.name.rfind("tau", 0) == 0 || w.name.find("_ext_") != std::string::npos) motors += w.positive - w.negative;
+      }
+      CHECK(motors > 1.0);  // the new actuators do work
+    }
+}
+
+TEST_CASE("the joint-motor and external-force powers are Q^T qdot of their generalized forces",
+          "[simulation][joints]") {
+  ZupLeg leg;
+  std::vector<exodyn::LinkInputs> in(3);
+  in[0].joint_motor[0] = Torque::open(Signal::constant(3.0));
+  in[0].joint_motor[1] = Torque::open(Signal::constant(-2.0));
+  in[1].joint_motor[0] = Torque::open(Signal::constant(1.5));
+  in[2].joint_motor[0] = Torque::open(Signal::constant(-0.7));
+  std::vector<exodyn::ExternalForce> ext(1);
+  ext[0].link = 2;
+  ext[0].at = 0.6;
+  for (int c = 0; c < 3; ++c) ext[0].force[c] = Signal::constant(1.0 + c);
+  exodyn::sim::SimulationSystem sys(leg.model, in, leg.joints, ext), bare(leg.model, std::vector<exodyn::LinkInputs>(3));
+  Eigen::Matrix<double, 2, 3> th, thd;
+  th << 40 * kDeg, 30 * kDeg, 20 * kDeg, 0.1, 0.0, 0.0;
+  thd << 0.5, -0.3, 0.2, 0.4, 0.0, 0.0;
+  const auto s = leg.state(th, thd);
+  std::vector<double> y(static_cast<std::size_t>(sys.nstate())), yd(y.size());
+  sys.packState(s.q, s.qd, y.data());
+  REQUIRE(sys.rhs(0.0, y.data(), yd.data()));
+  REQUIRE(bare.rhs(0.0, y.data(), yd.data()));
+  sys.actuatorOutputs();
+  const Eigen::VectorXd Qnew = sys.Q() - bare.Q();
+  CHECK(std::abs(sys.actuatorPowers().sum() - Qnew.dot(s.qd)) <= 1e-12 * (1 + std::abs(Qnew.dot(s.qd))));
+  // The joint angles and rates of the outputs are the ones the state was made from.
+  const auto& jd = sys.jointOutputs();
+  CHECK(closeRel(Eigen::MatrixXd(jd.theta.leftCols(3).topRows(2)).row(0), Eigen::MatrixXd(th).row(0), 1e-12));
+  CHECK(std::abs(jd.theta(1, 0) - th(1, 0)) < 1e-12);
+  CHECK(std::abs(jd.theta_dot(0, 1) - thd(0, 1)) < 1e-12);
+  CHECK(std::abs(sys.actuatorForces()[0] - 3.0) == 0.0);
+}
+
+TEST_CASE("a hip motor about the world z axis on a root link is today's force.phi", "[simulation][joints]") {
+  // The measured property of issue 10: Q_phi = tau (a root's default joint is the chart's,
+  // a1 = z). Same signal as force.phi and as the motor of axis 1: the same trajectory.
+  auto m = exotest::makeModel({-1, 0}, 41);
+  m.setGravity(Eigen::Vector3d(-9.81, 0, 0));
+  std::vector<exodyn::LinkInputs> a(2), b(2);
+  const Signal sig = Signal::sine(0.3, 2.0, 4.0, 0.2);
+  a[0].torque_phi = Torque::open(sig);
+  b[0].joint_motor[0] = Torque::open(sig);
+  exodyn::Joints joints(2);
+  joints.setJoint(0, exodyn::Joint::cardan(exodyn::axes::z(), -exodyn::axes::y(), exodyn::axes::x()));
+  const auto s = gentle(m, 41);
+  SimulationOptions o;
+  o.t_end = 1.0;
+  o.rtol = 1e-10;
+  o.atol = 1e-12;
+  std::vector<Eigen::VectorXd> qa, qb;
+  std::vector<double> Wa, Wb;
+  exodyn::sim::Simulator sa(m, a, o), sb(m, b, joints, {}, o);
+  const auto ra = sa.run(s.q, s.qd, [&](const exodyn::sim::SimulationSample& x) {
+    qa.push_back(x.system.q());
+    Wa.push_back(x.work_in);
+    return true;
+  });
+  const auto rb = sb.run(s.q, s.qd, [&](const exodyn::sim::SimulationSample& x) {
+    qb.push_back(x.system.q());
+    Wb.push_back(x.work_in);
+    return true;
+  });
+  REQUIRE(ra.ok());
+  REQUIRE(rb.ok());
+  REQUIRE(qa.size() == qb.size());
+  REQUIRE(rb.work.size() == 1);
+  CHECK(rb.work[0].name == "tau1_1");
+  double worst = 0.0;
+  for (std::size_t k = 0; k < qa.size(); ++k) worst = std::max(worst, (qa[k] - qb[k]).cwiseAbs().maxCoeff());
+  INFO("largest difference of q " << worst);
+  CHECK(worst <= 1e-9);
+  CHECK(std::abs(Wa.back() - Wb.back()) <= 1e-8 * (1 + std::abs(Wa.back())));
+  CHECK(std::abs(ra.work[0].positive - rb.work[0].positive) <= 1e-8 * (1 + ra.work[0].positive));
+}
+
+TEST_CASE("PD joint motors hold a z-up leg at its reference joint angles", "[simulation][joints]") {
+  ZupLeg leg;
+  Eigen::Matrix<double, 2, 3> th, thd;
+  th << 50 * kDeg, 25 * kDeg, 15 * kDeg, 5 * kDeg, 0.0, 0.0;
+  thd.setZero();
+  const auto s = leg.state(th, thd);
+  for (bool motors : {true, false}) {
+    std::vector<exodyn::LinkInputs> in(3);
+    if (motors)
+      for (int i = 0; i < 3; ++i)
+        for (int k = 0; k < (i == 0 ? 2 : 1); ++k)
+          in[static_cast<std::size_t>(i)].joint_motor[k] = Torque::pd(Signal::constant(th(k, i)), 3000.0, 60.0);
+    SimulationOptions o;
+    o.t_end = 1.5;
+    o.dt_out = 0.05;
+    exodyn::sim::Simulator sim(leg.model, in, leg.joints, {}, o);
+    double worst = 0.0;
+    const auto r = sim.run(s.q, s.qd, [&](const exodyn::sim::SimulationSample& x) {
+      const auto& jd = x.system.jointOutputs();
+      for (int i = 0; i < 3; ++i)
+        for (int k = 0; k < (i == 0 ? 2 : 1); ++k) worst = std::max(worst, std::abs(jd.theta(k, i) - th(k, i)));
+      return true;
+    });
+    INFO((motors ? "with" : "without") << " motors: " << r.message << "; largest joint-angle error " << worst);
+    if (motors) {
+      REQUIRE(r.ok());
+      CHECK(worst < 0.03);  // the static error: gravity torque / kp
+    } else {
+      CHECK(worst > 0.2);  // the leg falls
+    }
+  }
+}

@@ -97,7 +97,11 @@ class Simulator {
   using SampleCallback = std::function<bool(const SimulationSample&)>;
 
   Simulator(const Model& model, std::vector<LinkInputs> inputs, SimulationOptions options)
-      : sys_(model, std::move(inputs)),
+      : Simulator(model, std::move(inputs), Joints(), {}, std::move(options)) {}
+  /// With the links' joints (empty: the defaults) and external forces (SimulationSystem).
+  Simulator(const Model& model, std::vector<LinkInputs> inputs, Joints joints,
+            std::vector<ExternalForce> external, SimulationOptions options)
+      : sys_(model, std::move(inputs), std::move(joints), std::move(external)),
         opt_(std::move(options)),
         names_(exodyn::stateNames(sys_.model().nlinks(), sys_.freeCoordinates())) {}
 

@@ -15,6 +15,9 @@
 
 #include "exodyn/dynamics.hpp"
 #include "exodyn/energy.hpp"
+#include "exodyn/external_force.hpp"
+#include "exodyn/joints.hpp"
+#include "exodyn/kinematics.hpp"
 #include "exodyn/mass_solve.hpp"
 #include "exodyn/inputs.hpp"
 #include "exodyn/model.hpp"
@@ -26,27 +29,54 @@ namespace exodyn {
 namespace sim {
 
 /// One source of work on the system: a torque on an angle, an axial force on an elastic
-/// length, or the actuator that imposes a prescribed length.
+/// length, the actuator that imposes a prescribed length, a joint motor on one axis of a
+/// link's joint, or one world component of an external force.
 struct Actuator {
-  enum class Kind { TorquePhi, TorquePsi, AxialForce, PrescribedLength };
+  enum class Kind { TorquePhi, TorquePsi, AxialForce, PrescribedLength, JointMotor, ExternalForce };
   Kind kind;
   int link;          ///< 0-based
-  int coordinate;    ///< index in q
-  std::string name;  ///< column name: M_phi_2, M_psi_2, Fa_2, F_2 (links from 1)
+  int coordinate;    ///< index in q (-1 for joint motors and external forces)
+  std::string name;  ///< column name: M_phi_2, M_psi_2, Fa_2, F_2, tau1_2, tau2_2 (links from
+                     ///< 1), Fx_ext_1, Fy_ext_1, Fz_ext_1 (external forces from 1)
+  int axis = 0;      ///< JointMotor: the joint axis (0, 1); ExternalForce: the component (0..2)
+  int source = -1;   ///< ExternalForce: its index in the external forces
 };
+
+/// Column names of the joint-motor and external-force actuators (docs/config.md).
+inline std::string jointMotorName(int axis, int link) {
+  return "tau" + std::to_string(axis + 1) + "_" + std::to_string(link + 1);
+}
+inline std::string externalForceName(int component, int index) {
+  static const char* const c[3] = {"Fx", "Fy", "Fz"};
+  return std::string(c[component]) + "_ext_" + std::to_string(index + 1);
+}
 
 class SimulationSystem {
  public:
   using Vector = Eigen::VectorXd;
   using Matrix = Eigen::MatrixXd;
 
-  /// `inputs` has one entry per link. Throws std::invalid_argument on a size mismatch.
-  SimulationSystem(const Model& model, std::vector<LinkInputs> inputs)
-      : model_(withoutPrescribedSprings(model, inputs)), inputs_(std::move(inputs)), data_(model_) {
+  /// `inputs` has one entry per link; `joints` one joint per link (empty: every joint the
+  /// default azimuthElevation(), docs/model.md §12); `external` the external forces. Throws
+  /// std::invalid_argument on a size mismatch or a force on a link that does not exist.
+  SimulationSystem(const Model& model, std::vector<LinkInputs> inputs, Joints joints = Joints(),
+                   std::vector<ExternalForce> external = {})
+      : model_(withoutPrescribedSprings(model, inputs)),
+        inputs_(std::move(inputs)),
+        data_(model_),
+        joints_(joints.size() == 0 ? Joints(model_) : std::move(joints)),
+        jdata_(model_),
+        external_(std::move(external)) {
     const int n = model_.nlinks();
     if (static_cast<int>(inputs_.size()) != n)
       throw std::invalid_argument("inputs: expected one entry per link (" + std::to_string(n) +
                                   "), found " + std::to_string(inputs_.size()));
+    if (joints_.size() != n)
+      throw std::invalid_argument("joints: expected one joint per link (" + std::to_string(n) +
+                                  "), found " + std::to_string(joints_.size()));
+    for (const ExternalForce& f : external_)
+      if (f.link < 0 || f.link >= n || !(f.at >= 0.0 && f.at <= 1.0))
+        throw std::invalid_argument("external force: the link must exist and 'at' be in [0, 1]");
     free_ = sim::freeCoordinates(model_, inputs_);
     for (int i = 0; i < n; ++i)
       if (prescribed(i)) prescribed_.push_back(i);
@@ -62,6 +92,23 @@ class SimulationSystem {
       else if (!in.axial_force.isZero())
         actuators_.push_back({Actuator::Kind::AxialForce, i, model_.idxLength(i), axialForceName(i)});
     }
+    // Then the joint motors, in link and axis order (a hinge has one), then the external
+    // forces' components.
+    for (int i = 0; i < n; ++i)
+      for (int k = 0; k < 2; ++k) {
+        if (k == 1 && joints_.joint(i).kind == JointKind::Hinge) continue;
+        if (inputs_[static_cast<std::size_t>(i)].joint_motor[k].isZero()) continue;
+        actuators_.push_back({Actuator::Kind::JointMotor, i, -1, jointMotorName(k, i), k});
+        has_motors_ = true;
+      }
+    for (std::size_t e = 0; e < external_.size(); ++e)
+      for (int c = 0; c < 3; ++c)
+        if (!external_[e].force[c].isZero())
+          actuators_.push_back({Actuator::Kind::ExternalForce, external_[e].link, -1,
+                                externalForceName(c, static_cast<int>(e)), c, static_cast<int>(e)});
+    tau_.setZero(2, n);
+    ext_force_.setZero(3, static_cast<Eigen::Index>(external_.size()));
+    ext_velocity_.setZero(3, static_cast<Eigen::Index>(external_.size()));
     const int nq = model_.nq(), nf = nfree();
     q_.setZero(nq);
     qd_.setZero(nq);
@@ -193,7 +240,8 @@ class SimulationSystem {
     for (int k = 0; k < nf; ++k) qdd_[free_[static_cast<std::size_t>(k)]] = rhs_f_[k];
     for (std::size_t a = 0; a < prescribed_.size(); ++a) {
       const int r = model_.idxLength(prescribed_[a]);
-      prescribed_force_[static_cast<Eigen::Index>(a)] = data_.M.row(r).dot(qdd_) + data_.h[r];
+      // Beyond what the inputs already apply to l_p (an external force's share).
+      prescribed_force_[static_cast<Eigen::Index>(a)] = data_.M.row(r).dot(qdd_) + data_.h[r] - Q_[r];
     }
     return true;
   }
@@ -206,6 +254,18 @@ class SimulationSystem {
   void actuatorOutputs() {
     for (std::size_t a = 0; a < actuators_.size(); ++a) {
       const Actuator& act = actuators_[a];
+      if (act.kind == Actuator::Kind::JointMotor) {
+        const double tau = tau_(act.axis, act.link);
+        force_[static_cast<Eigen::Index>(a)] = tau;
+        power_[static_cast<Eigen::Index>(a)] = tau * jdata_.theta_dot(act.axis, act.link);  // τ θ̇
+        continue;
+      }
+      if (act.kind == Actuator::Kind::ExternalForce) {
+        const double F = ext_force_(act.axis, act.source);
+        force_[static_cast<Eigen::Index>(a)] = F;
+        power_[static_cast<Eigen::Index>(a)] = F * ext_velocity_(act.axis, act.source);  // F_c v_c
+        continue;
+      }
       double f = Q_[act.coordinate];
       if (act.kind == Actuator::Kind::PrescribedLength)
         for (std::size_t p = 0; p < prescribed_.size(); ++p)
@@ -247,6 +307,19 @@ class SimulationSystem {
   const Vector& actuatorForces() const { return force_; }
   const Vector& actuatorPowers() const { return power_; }
   Data& data() { return data_; }
+  const Joints& joints() const { return joints_; }
+  const std::vector<ExternalForce>& externalForces() const { return external_; }
+  /// The joint torques τ (2 × n) of the last generalizedForces (0 where there is no motor).
+  const Eigen::Matrix2Xd& jointTorques() const { return tau_; }
+
+  /// The joint angles θ and rates θ̇ (2 × n each, in jdata.theta, jdata.theta_dot) at the
+  /// current q, q̇ (docs/model.md §12, A1, A2). Allocation-free.
+  const JointData& jointOutputs() {
+    computeFrames(model_, data_, q_);
+    computeJointFrames(model_, joints_, data_, jdata_);
+    jointRatesFromFrames(model_, joints_, data_, jdata_, qd_);
+    return jdata_;
+  }
 
  private:
   static Model withoutPrescribedSprings(const Model& model, const std::vector<LinkInputs>& inputs) {
@@ -261,7 +334,9 @@ class SimulationSystem {
     return m;
   }
 
-  /// Q from the inputs at (t, q, q̇); the prescribed rows stay zero.
+  /// Q from the inputs at (t, q, q̇): the absolute-coordinate torques and axial forces (a
+  /// prescribed row gets none), plus the joint motors (T1) and the external forces (X1),
+  /// whose share on a prescribed row stays in Q (the length actuator's F_i is what it adds).
   void generalizedForces(double t) {
     for (int i = 0; i < model_.nlinks(); ++i) {
       const LinkInputs& in = inputs_[static_cast<std::size_t>(i)];
@@ -269,6 +344,28 @@ class SimulationSystem {
       Q_[f] = in.torque_phi.value(t, q_[f], qd_[f]);
       Q_[p] = in.torque_psi.value(t, q_[p], qd_[p]);
       Q_[r] = prescribed(i) ? 0.0 : in.axial_force.value(t);
+    }
+    if (!has_motors_ && external_.empty()) return;
+    computeFrames(model_, data_, q_);
+    if (has_motors_) {
+      // T1: Q += Σ τᵀ ∂θ/∂q, with τ of each motor at the joint angles and rates (A1, A2).
+      computeJointFrames(model_, joints_, data_, jdata_);
+      jointRatesFromFrames(model_, joints_, data_, jdata_, qd_);
+      for (int i = 0; i < model_.nlinks(); ++i)
+        for (int k = 0; k < 2; ++k) {
+          const Torque& m = inputs_[static_cast<std::size_t>(i)].joint_motor[k];
+          const bool used = !(k == 1 && joints_.joint(i).kind == JointKind::Hinge) && !m.isZero();
+          tau_(k, i) = used ? m.value(t, jdata_.theta(k, i), jdata_.theta_dot(k, i)) : 0.0;
+        }
+      Q_ += jointMotorForcesFromFrames(model_, joints_, data_, jdata_, tau_);
+    }
+    // X1: Q += J_pointᵀ F for each external force.
+    for (std::size_t e = 0; e < external_.size(); ++e) {
+      const ExternalForce& f = external_[e];
+      const Eigen::Index c = static_cast<Eigen::Index>(e);
+      for (int k = 0; k < 3; ++k) ext_force_(k, c) = f.force[k].value(t);
+      addPointForce(model_, data_, f.link, f.at, ext_force_.col(c), Q_);
+      ext_velocity_.col(c) = pointVelocity(model_, data_, f.link, f.at, qd_);
     }
   }
 
@@ -285,6 +382,13 @@ class SimulationSystem {
   Matrix Scols_, S_;
   Eigen::LLT<Matrix> Sllt_;
   bool dense_ = false;
+  // Joints, joint motors and external forces (docs/model.md §12).
+  Joints joints_;
+  JointData jdata_;
+  std::vector<ExternalForce> external_;
+  bool has_motors_ = false;
+  Eigen::Matrix2Xd tau_;
+  Eigen::Matrix3Xd ext_force_, ext_velocity_;
 };
 
 }  // namespace sim
