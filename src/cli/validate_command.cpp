@@ -1,5 +1,6 @@
 // exosim validate: checks a config and prints a summary of it — links, topology, degrees
 // of freedom, axial natural frequencies (docs/config.md, "exosim validate").
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <iostream>
@@ -118,19 +119,42 @@ std::string table(const std::vector<std::vector<std::string>>& rows, const std::
   return out;
 }
 
+/// Deeper trees than this are not drawn: the indentation alone would be O(n * depth) text
+/// (200 MB for a chain of 10,000 links); the links table names each parent anyway.
+constexpr int kMaxDrawnDepth = 64;
+
 /// base, then each link under its parent: "├── " before all but the last child, "└── "
 /// before the last, and "│   " or "    " continuing the lines of the levels above.
-void drawTree(const Config& cfg, int node, const std::string& prefix, std::string& out) {
-  std::vector<int> children;
-  for (int j = 0; j < cfg.nlinks(); ++j)
-    if (cfg.model.parent(j) == node) children.push_back(j);
-  for (std::size_t k = 0; k < children.size(); ++k) {
-    const bool last = k + 1 == children.size();
-    const int j = children[k];
+void drawTree(const Config& cfg, const std::vector<std::vector<int>>& children, int node,
+              const std::string& prefix, std::string& out) {
+  const std::vector<int>& kids = children[static_cast<std::size_t>(node + 1)];
+  for (std::size_t k = 0; k < kids.size(); ++k) {
+    const bool last = k + 1 == kids.size();
+    const int j = kids[k];
     out += prefix + (last ? "└── " : "├── ") + cfg.names[static_cast<std::size_t>(j)] + " (" +
            std::to_string(j + 1) + ")\n";
-    drawTree(cfg, j, prefix + (last ? "    " : "│   "), out);
+    drawTree(cfg, children, j, prefix + (last ? "    " : "│   "), out);
   }
+}
+
+/// The topology section's tree, or a line saying why it is not drawn.
+void drawTopology(const Config& cfg, std::string& out) {
+  const int n = cfg.nlinks();
+  std::vector<std::vector<int>> children(static_cast<std::size_t>(n + 1));  // [0]: the base's
+  std::vector<int> depth(static_cast<std::size_t>(n), 1);
+  int deepest = 0;
+  for (int j = 0; j < n; ++j) {
+    const int p = cfg.model.parent(j);
+    children[static_cast<std::size_t>(p + 1)].push_back(j);
+    if (p != exodyn::kBase) depth[static_cast<std::size_t>(j)] = depth[static_cast<std::size_t>(p)] + 1;
+    deepest = std::max(deepest, depth[static_cast<std::size_t>(j)]);
+  }
+  if (deepest > kMaxDrawnDepth) {
+    out += "  (" + std::to_string(deepest) + " levels deep: not drawn beyond " +
+           std::to_string(kMaxDrawnDepth) + "; the links table gives each link's parent)\n";
+    return;
+  }
+  drawTree(cfg, children, exodyn::kBase, "  ", out);
 }
 
 std::string joined(const std::vector<std::string>& v) {
@@ -165,7 +189,7 @@ std::string text(const Summary& s) {
          shortestDecimal(g[2]) + "] m/s^2\n\n";
 
   out += "topology:\n  base\n";
-  drawTree(cfg, exodyn::kBase, "  ", out);
+  drawTopology(cfg, out);
   out += "\n";
 
   out += "coordinates (block order):\n";
