@@ -571,11 +571,18 @@ TEST_CASE("joint motors and external forces close the energy balance", "[simulat
   in[2].axial_force = Signal::sine(0.0, 20.0, 15.0, 0.0);
   in[1].length_mode = LengthMode::Prescribed;
   in[1].delta_length = Signal::sine(0.0, 0.01, 6.0, 0.2);
-  std::vector<exodyn::ExternalForce> ext(1);
+  // An absolute torque on the link that carries motors: its power is its own input's alone.
+  in[0].torque_phi = Torque::open(Signal::sine(0.0, 0.5, 2.0, 0.0));
+  std::vector<exodyn::ExternalForce> ext(2);
   ext[0].link = 1;  // on the prescribed link: part of Q on its length
   ext[0].at = 0.4;
   ext[0].force[1] = Signal::sine(2.0, 10.0, 5.0, 1.0);
   ext[0].force[2] = Signal::constant(10.0);
+  // At the foot of the link with the axial force: Q on that length holds both, and each
+  // actuator's power must count only its own force (a 6 J error before Q_inputs_).
+  ext[1].link = 2;
+  ext[1].force[0] = Signal::sine(0.0, 4.0, 7.0, 0.0);
+  ext[1].force[2] = Signal::constant(-8.0);
   Eigen::Matrix<double, 2, 3> th, thd;
   th << 50 * kDeg, 25 * kDeg, 10 * kDeg, 0.05, 0.0, 0.0;
   thd.setZero();
@@ -599,8 +606,8 @@ TEST_CASE("joint motors and external forces close the energy balance", "[simulat
       CHECK(r.max_energy_residual <= 100 * rtol * E_scale);
       std::vector<std::string> names;
       for (const auto& w : r.work) names.push_back(w.name);
-      CHECK(names == std::vector<std::string>{"F_2", "Fa_3", "tau1_1", "tau2_1", "tau1_2", "tau1_3", "Fy_ext_1",
-                                              "Fz_ext_1"});
+      CHECK(names == std::vector<std::string>{"M_phi_1", "F_2", "Fa_3", "tau1_1", "tau2_1", "tau1_2", "tau1_3",
+                                              "Fy_ext_1", "Fz_ext_1", "Fx_ext_2", "Fz_ext_2"});
       double motors = 0.0;
       for (const auto& w : r.work) {
         CHECK(w.positive >= 0.0);

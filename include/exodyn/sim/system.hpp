@@ -114,6 +114,7 @@ class SimulationSystem {
     qd_.setZero(nq);
     qdd_.setZero(nq);
     Q_.setZero(nq);
+    Q_inputs_.setZero(nq);
     Mff_.setZero(nf, nf);
     rhs_f_.setZero(nf);
     llt_.compute(Matrix::Identity(nf, nf));  // sizes the factor: assigning an LLT copies its unset info() (UBSan)
@@ -266,7 +267,9 @@ class SimulationSystem {
         power_[static_cast<Eigen::Index>(a)] = F * ext_velocity_(act.axis, act.source);  // F_c v_c
         continue;
       }
-      double f = Q_[act.coordinate];
+      // Only the actuator's own input: Q_ also holds the joint motors' and external forces'
+      // generalized forces, whose power is counted by their own actuators.
+      double f = Q_inputs_[act.coordinate];
       if (act.kind == Actuator::Kind::PrescribedLength)
         for (std::size_t p = 0; p < prescribed_.size(); ++p)
           if (prescribed_[p] == act.link) f = prescribed_force_[static_cast<Eigen::Index>(p)];
@@ -345,6 +348,7 @@ class SimulationSystem {
       Q_[p] = in.torque_psi.value(t, q_[p], qd_[p]);
       Q_[r] = prescribed(i) ? 0.0 : in.axial_force.value(t);
     }
+    Q_inputs_ = Q_;
     if (!has_motors_ && external_.empty()) return;
     computeFrames(model_, data_, q_);
     if (has_motors_) {
@@ -375,6 +379,9 @@ class SimulationSystem {
   std::vector<int> free_, prescribed_;
   std::vector<Actuator> actuators_;
   Vector q_, qd_, qdd_, Q_, rhs_f_, power_, force_;
+  /// The absolute-coordinate inputs alone (torques on φ, ψ, axial forces): the forces of
+  /// those actuators, before the joint motors and external forces are added into Q_.
+  Vector Q_inputs_;
   Matrix Mff_;
   Eigen::LLT<Matrix> llt_;
   // O(n) path with prescribed lengths.
