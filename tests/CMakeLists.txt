@@ -17,6 +17,19 @@ file(GLOB EXODYN_UNIT_TEST_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR
 if(NOT TARGET exodyn_sim)
   list(FILTER EXODYN_UNIT_TEST_SOURCES EXCLUDE REGEX "/test_sim[^/]*\\.cpp$")
 endif()
+# The test binaries' own code (tests/unit, tests/alloc, tests/cli/test_*.cpp) is compiled with
+# EXODYN_TEST_OPTIMIZATION in the optimized configurations (default -O1: about a fifth less
+# compile time than -O3 for the same results, IEEE arithmetic being kept at every level);
+# exosim, the benchmarks and installed code keep the build type's flags, and the benchmarks,
+# which check their results, run the library at -O3. Set it empty for the build type's flags.
+set(EXODYN_TEST_OPTIMIZATION "-O1" CACHE STRING
+    "Optimization flag of the test binaries in non-Debug builds (empty: the build type's)")
+set(EXODYN_TEST_COMPILE_OPTIONS "")
+if(EXODYN_TEST_OPTIMIZATION AND CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang"
+   AND NOT CMAKE_CXX_FLAGS MATCHES "-fsanitize=")
+  set(EXODYN_TEST_COMPILE_OPTIONS $<$<NOT:$<CONFIG:Debug>>:${EXODYN_TEST_OPTIMIZATION}>)
+endif()
+
 # Catch2's main and its implementation (CATCH_CONFIG_MAIN), the costliest part of a test binary
 # to compile, are compiled once for the unit and the allocation tests, and with -O1 in the
 # optimized configurations: the runner's own code needs no -O3 (the tests' code keeps it).
@@ -35,6 +48,7 @@ endif()
 
 add_executable(exodyn_unit_tests $<TARGET_OBJECTS:exodyn_catch_main> ${EXODYN_UNIT_TEST_SOURCES})
 target_link_libraries(exodyn_unit_tests PRIVATE exodyn::exodyn Catch2::Catch2 ${EXODYN_YAML_TARGET})
+target_compile_options(exodyn_unit_tests PRIVATE ${EXODYN_TEST_COMPILE_OPTIONS})
 if(TARGET exodyn_sim)
   target_link_libraries(exodyn_unit_tests PRIVATE exodyn::sim)
 endif()
@@ -50,6 +64,7 @@ if(TARGET exodyn_sim)
   add_executable(exodyn_alloc_tests $<TARGET_OBJECTS:exodyn_catch_main> alloc/test_allocations.cpp)
   target_include_directories(exodyn_alloc_tests PRIVATE unit)
   target_link_libraries(exodyn_alloc_tests PRIVATE exodyn::sim Catch2::Catch2)
+  target_compile_options(exodyn_alloc_tests PRIVATE ${EXODYN_TEST_COMPILE_OPTIONS})
   catch_discover_tests(exodyn_alloc_tests TEST_PREFIX "alloc." PROPERTIES LABELS unit)
 endif()
 
@@ -91,7 +106,9 @@ endif()
 add_test(NAME headers.self_contained
          COMMAND "${CMAKE_COMMAND}" --build "${PROJECT_BINARY_DIR}" --target exodyn_header_check
                  --config $<CONFIG>)
-set_tests_properties(headers.self_contained PROPERTIES LABELS headers)
+# It compiles ~30 TUs in one process: started first (COST), it runs beside the other tests
+# instead of after them.
+set_tests_properties(headers.self_contained PROPERTIES LABELS headers COST 10000)
 
 # ---- install the build, then build and run a downstream project against it --------------
 # install.consumer: tests/install/consumer; install.controller: examples/controller (needs

@@ -216,6 +216,7 @@ endif()
 file(GLOB exosim_core_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
 add_executable(exosim_core_tests ${exosim_core_test_sources})
 target_link_libraries(exosim_core_tests PRIVATE exosim_core Catch2::Catch2)
+target_compile_options(exosim_core_tests PRIVATE ${EXODYN_TEST_COMPILE_OPTIONS})  # tests/CMakeLists.txt
 set_target_properties(exosim_core_tests PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 add_test(NAME cli.core COMMAND exosim_core_tests)
 
