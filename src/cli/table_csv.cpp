@@ -115,6 +115,9 @@ std::vector<CsvError> parseTableCsv(const std::string& text_in, bool periodic, C
     }
     last_line = line_no;
     const std::vector<Cell> cells = splitCells(line);
+    // A line without a comma but with a ';' is a table written with another separator
+    // (a spreadsheet's export in a locale with decimal commas): said once, at the ';'.
+    const std::size_t semicolon = cells.size() == 1 ? line.find(';') : std::string::npos;
     if (first_content) {
       first_content = false;
       bool any_number = false;
@@ -122,10 +125,30 @@ std::vector<CsvError> parseTableCsv(const std::string& text_in, bool periodic, C
         double v = 0;
         any_number = any_number || readCell(c.text, &v) != CellKind::NotANumber;
       }
+      if (semicolon != std::string::npos) {
+        // "0;1" is no number: judge a header by the cells between the semicolons.
+        std::size_t start = 0;
+        while (!any_number && start <= line.size()) {
+          std::size_t end = line.find(';', start);
+          if (end == std::string::npos) end = line.size();
+          std::size_t a = start, b = end;
+          while (a < b && isBlank(line[a])) ++a;
+          while (b > a && isBlank(line[b - 1])) --b;
+          double v = 0;
+          any_number = readCell(line.substr(a, b - a), &v) != CellKind::NotANumber;
+          start = end + 1;
+        }
+      }
       if (!any_number) {
         if (at_end) break;
         continue;  // a header line
       }
+    }
+    if (semicolon != std::string::npos) {
+      err.error({line_no, static_cast<int>(semicolon + 1)},
+                "the table uses ';' as separator; tables are comma-separated "
+                "(docs/config.md, \"Signals\")");
+      break;
     }
     if (cells.size() != 2) {
       const SourceMark m{line_no, cells.size() > 2 ? cells[2].column : 1};
