@@ -41,7 +41,9 @@ bool OutputFile::open(const std::string& path, std::string* error) {
       std::free(real);
     }
   }
+  bool replaces = false;  // an existing regular file, whose permission bits are kept
   if (::stat(target.c_str(), &st) == 0) {
+    replaces = S_ISREG(st.st_mode);
     if (S_ISDIR(st.st_mode)) {
       *error = describeError(EISDIR);
       return false;
@@ -75,10 +77,15 @@ bool OutputFile::open(const std::string& path, std::string* error) {
     return false;
   }
   temp_ = buf.data();
-  // mkstemp creates the file 0600; give it the mode a plain creat() would.
-  const mode_t mask = ::umask(0);
-  ::umask(mask);
-  ::fchmod(fd, 0666 & ~mask);
+  // mkstemp creates the file 0600; give it the mode of the file it replaces, or the mode
+  // a plain creat() would give a new file.
+  if (replaces) {
+    ::fchmod(fd, st.st_mode & 0777);
+  } else {
+    const mode_t mask = ::umask(0);
+    ::umask(mask);
+    ::fchmod(fd, 0666 & ~mask);
+  }
   file_ = ::fdopen(fd, "wb");
   if (!file_) {
     const int err = errno;

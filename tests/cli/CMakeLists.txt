@@ -159,6 +159,13 @@ if(TARGET exodyn::sim)
                 ${case} ${RUN_WORK}/${case}
         WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
     endforeach()
+    # Output files at the edges: a replaced file's mode.
+    foreach(case IN ITEMS keep_mode)
+      add_test(NAME cli.run.edges.${case}
+        COMMAND ${EXOSIM_TEST_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_output_edges.py
+                $<TARGET_FILE:exosim> ${case} ${RUN_WORK}/edges_${case}
+        WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+    endforeach()
   endif()
   # tools/plot.py on a run (when Debian's matplotlib and PyYAML are installed).
   if(DEFINED EXOSIM_TEST_PYTHON)
