@@ -3,6 +3,7 @@
 #include <Eigen/Core>
 
 #include <algorithm>
+#include <csignal>
 #include <cstdlib>
 #include <stdexcept>
 #include <iostream>
@@ -39,6 +40,9 @@ std::string versionText() {
 }  // namespace
 
 int main(int argc, char** argv) {
+  // Beyond a file size limit (`ulimit -f`) a write then fails with EFBIG and takes the
+  // path of any failed write (exit 4, temporary removed) instead of SIGXFSZ killing exosim.
+  std::signal(SIGXFSZ, SIG_IGN);
   CLI::App app{
       "exosim: the equations of motion of spatial rod systems with links of variable length "
       "(exodyn)",

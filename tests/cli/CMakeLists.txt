@@ -159,8 +159,8 @@ if(TARGET exodyn::sim)
                 ${case} ${RUN_WORK}/${case}
         WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
     endforeach()
-    # Output files at the edges: a replaced file's mode.
-    foreach(case IN ITEMS keep_mode)
+    # Output files at the edges: a replaced file's mode, SIGXFSZ under `ulimit -f`.
+    foreach(case IN ITEMS keep_mode xfsz)
       add_test(NAME cli.run.edges.${case}
         COMMAND ${EXOSIM_TEST_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_output_edges.py
                 $<TARGET_FILE:exosim> ${case} ${RUN_WORK}/edges_${case}
