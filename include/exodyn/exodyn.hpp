@@ -5,6 +5,7 @@
 #include "exodyn/coriolis.hpp"
 #include "exodyn/data.hpp"
 #include "exodyn/differentiation.hpp"
+#include "exodyn/derivatives.hpp"
 #include "exodyn/dynamics.hpp"
 #include "exodyn/energy.hpp"
 #include "exodyn/external_force.hpp"
