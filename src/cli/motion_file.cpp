@@ -1,4 +1,4 @@
-// exosim — motion files for `exosim inverse` (motion_file.hpp).
+// exosim — time tables read back: motion files and run outputs (motion_file.hpp).
 #include "motion_file.hpp"
 
 #include <cctype>
@@ -7,6 +7,7 @@
 #include <cstdlib>
 #include <map>
 
+#include "json.hpp"
 #include "table_csv.hpp"
 
 namespace exosim {
@@ -102,6 +103,8 @@ class Parser {
       return error(line, cells.empty() ? 1 : cells[0].col,
                    "expected a header row whose first column is the time, named 't' or 'time', found '" +
                        (cells.empty() ? std::string() : cells[0].text) + "'");
+    out_.header_line = line;
+    out_.time_col = cells[0].col;
     std::map<std::string, int> seen;
     for (std::size_t k = 1; k < cells.size(); ++k) {
       const std::string& name = cells[k].text;
@@ -111,6 +114,7 @@ class Parser {
                      "duplicate column '" + name + "' (first as column " + std::to_string(seen[name] + 1) + ")");
       seen[name] = static_cast<int>(k);
       out_.columns.push_back(name);
+      out_.column_col.push_back(cells[k].col);
     }
     return true;
   }
@@ -120,8 +124,9 @@ class Parser {
     const std::size_t want = out_.columns.size() + 1;
     if (cells.size() != want)
       return error(line, 1,
-                   "expected " + std::to_string(want) + " cells (time and " + std::to_string(want - 1) +
-                       " columns), found " + std::to_string(cells.size()));
+                   "found " + std::to_string(cells.size()) + " cells, but the header (line " +
+                       std::to_string(out_.header_line) + ") names " + std::to_string(want) + " columns (the time and " +
+                       std::to_string(want - 1) + " more)");
     bool ok = true;
     std::vector<double> v(want);
     for (std::size_t k = 0; k < want; ++k) {
@@ -133,7 +138,8 @@ class Parser {
     if (!ok) return false;
     if (!out_.t.empty() && !(v[0] > out_.t.back()))
       return error(line, cells[0].col,
-                   "times must increase strictly: " + cells[0].text + " follows " + std::to_string(out_.t.back()));
+                   "times must increase strictly: " + shortestDecimal(v[0]) + " follows " +
+                       shortestDecimal(out_.t.back()) + " (line " + std::to_string(out_.line.back()) + ")");
     out_.t.push_back(v[0]);
     rows_.push_back(std::vector<double>(v.begin() + 1, v.end()));
     out_.line.push_back(line);
@@ -195,7 +201,7 @@ class Parser {
 
 }  // namespace
 
-bool parseMotion(const std::string& text, MotionTable* out, Diagnostics* diag) {
+bool parseMotion(const std::string& text, MotionTable* out, Diagnostics* diag, std::size_t min_samples) {
   const std::vector<std::string> lines = splitLines(text);
   Parser p(out, diag);
   std::size_t endheader = lines.size();
@@ -207,7 +213,7 @@ bool parseMotion(const std::string& text, MotionTable* out, Diagnostics* diag) {
   std::size_t first = 0;
   while (first < lines.size() && trim(lines[first]).empty()) ++first;
   if (first == lines.size()) {
-    p.error(1, 1, "the motion file is empty");
+    p.error(1, 1, "the file is empty: expected a header row with the column names");
     return false;
   }
   if (endheader < lines.size()) {  // OpenSim Storage (.sto, .mot)
@@ -254,9 +260,13 @@ bool parseMotion(const std::string& text, MotionTable* out, Diagnostics* diag) {
     }
   }
   if (!diag->empty()) return false;
-  if (out->t.size() < 2) {
-    p.error(static_cast<int>(lines.size()), 1,
-            "a motion needs at least 2 samples, found " + std::to_string(out->t.size()));
+  if (out->t.empty()) {
+    p.error(out->header_line, 1, "no rows after the column names: the table has no sample");
+    return false;
+  }
+  if (out->t.size() < min_samples) {
+    p.error(out->line.back(), 1,
+            "expected at least " + std::to_string(min_samples) + " samples, found " + std::to_string(out->t.size()));
     return false;
   }
   p.finish();

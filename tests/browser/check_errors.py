@@ -46,15 +46,18 @@ def main():
     write("header_only.csv", [lines[0]])
     missing = [",".join(c for i, c in enumerate(l.split(",")) if head[i] != "l_3") for l in lines]
     write("missing.csv", missing)
+    write("csv_as.sto", lines)  # a CSV under a .sto name
 
     cases = [
         # (name, args, exit code, texts expected in stderr)
         ("garbled cell", ["garbled.csv", "--config", three], 2,
          ["garbled.csv:4:%d: column 'psi_2': expected a finite number, found 'abc'" % col]),
-        ("short row", ["short.csv", "--config", three], 2, ["short.csv:6: 10 cells, but the header (line 1) names"]),
-        ("time going back", ["back.csv", "--config", three], 2, ["back.csv:8:1: t = ", "does not increase"]),
-        ("empty file", ["empty.csv", "--config", three], 2, ["empty.csv:1: no header line"]),
-        ("no rows", ["header_only.csv", "--config", three], 2, ["header_only.csv:1: no rows after the column names"]),
+        ("short row", ["short.csv", "--config", three], 2, ["short.csv:6:1: found 10 cells, but the header (line 1) names"]),
+        ("time going back", ["back.csv", "--config", three], 2, ["back.csv:8:1: times must increase strictly: ", "(line 7)"]),
+        ("empty file", ["empty.csv", "--config", three], 2, ["empty.csv:1:1: the file is empty"]),
+        ("no rows", ["header_only.csv", "--config", three], 2, ["header_only.csv:1:1: no rows after the column names"]),
+        ("a CSV named .sto", ["csv_as.sto", "--config", three], 2,
+         ["csv_as.sto:1:1: the file reads as csv, not as the sto"]),
         ("missing column", ["missing.csv", "--config", three], 2,
          ["missing.csv:1: no column 'l_3', which the config"]),
         ("a link the config lacks", ["two.csv", "--config", three], 2,

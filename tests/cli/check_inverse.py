@@ -234,7 +234,7 @@ def bad():
         ("t,theta1_1,theta1_2\n0,1,2\n0.1,x,2\n", ":3:5:", "expected a finite number"),
         ("t,theta1_1,theta1_2\n0,1,2\n0,1,2\n", ":3:1:", "times must increase strictly"),
         ("t,theta1_1\n0,1\n0.1,1\n0.2,1\n0.3,1\n0.4,1\n0.5,1\n0.6,1\n", ":1:1:", "theta1_2"),
-        ("t,theta1_1,theta1_2\n0,1,2\n0.1,1\n", ":3:1:", "expected 3 cells"),
+        ("t,theta1_1,theta1_2\n0,1,2\n0.1,1\n", ":3:1:", "found 2 cells, but the header (line 1) names 3 columns"),
         ("", ":1:1:", "empty"),
         ("time\tphi_1\n0\t1\n", ":1:1:", "Storage"),
         ("t,phi_1,phi_2,psi_1,psi_2\n" + "".join("%g,0,0,1.5707963267948966,0\n" % (k / 10) for k in range(8)),
