@@ -52,6 +52,7 @@ add_library(exosim_core STATIC
   schema.cpp
   signal_reader.cpp
   simulation_block.cpp
+  sweep_study.cpp
   symbolic.cpp
   table_csv.cpp
   yaml_merge.cpp
@@ -62,7 +63,7 @@ target_compile_features(exosim_core PUBLIC cxx_std_17)
 target_compile_options(exosim_core PRIVATE ${EXOSIM_WARNINGS})
 
 if(TARGET exodyn::sim)
-  add_library(exosim_run STATIC run_core.cpp)
+  add_library(exosim_run STATIC run_core.cpp sweep_run.cpp)
   target_link_libraries(exosim_run PUBLIC exosim_core exodyn::sim)
   target_compile_options(exosim_run PRIVATE ${EXOSIM_WARNINGS})
 endif()
@@ -95,7 +96,7 @@ add_library(exosim_commands OBJECT
 )
 target_link_libraries(exosim_commands PUBLIC exosim_core CLI11::CLI11)
 if(TARGET exodyn::sim)
-  target_sources(exosim_commands PRIVATE run_command.cpp)
+  target_sources(exosim_commands PRIVATE run_command.cpp sweep_command.cpp)
   target_link_libraries(exosim_commands PUBLIC exosim_run)
   target_compile_definitions(exosim_commands PUBLIC EXOSIM_WITH_RUN)
 endif()

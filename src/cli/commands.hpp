@@ -22,6 +22,8 @@ CommandAction addAnimateCommand(CLI::App& app);
 #ifdef EXOSIM_WITH_RUN
 /// `run` (needs exodyn::sim, i.e. SUNDIALS).
 CommandAction addRunCommand(CLI::App& app);
+/// `sweep`: a design study over many runs (docs/sweep.md; needs exodyn::sim).
+CommandAction addSweepCommand(CLI::App& app);
 #endif
 
 }  // namespace exosim

@@ -63,6 +63,9 @@ int main(int argc, char** argv) {
       exosim::addTemplateCommand(app),
       exosim::addInverseCommand(app),
       exosim::addAnimateCommand(app),
+#ifdef EXOSIM_WITH_RUN
+      exosim::addSweepCommand(app),
+#endif
   };
 
   // CLI11 would call an unknown subcommand a missing one; name it, with a suggestion.

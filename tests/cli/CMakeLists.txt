@@ -237,7 +237,7 @@ if(TARGET exosim_fault)
 endif()
 
 # The tests of each further part of exosim, one file each.
-foreach(part IN ITEMS validate equations template config_features output large gait)
+foreach(part IN ITEMS validate equations template config_features output large gait sweep)
   include(${CMAKE_CURRENT_SOURCE_DIR}/${part}.cmake)
 endforeach()
 
