@@ -32,6 +32,7 @@ nanobind_add_module(_exodyn NB_STATIC NOMINSIZE
   src/module.cpp
   src/bind_library.cpp
   src/bind_sim.cpp
+  src/bind_sweep.cpp
 )
 target_link_libraries(_exodyn PRIVATE exosim_run)
 target_compile_features(_exodyn PRIVATE cxx_std_17)

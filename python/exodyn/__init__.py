@@ -69,6 +69,7 @@ __all__ = [
     "forward_dynamics", "forward_dynamics_recursive", "forward_kinematics", "gravity",
     "inverse_dynamics", "joint_positions", "kinetic_energy", "load_config", "mass_matrix",
     "potential_energy", "run", "simulate", "simulate_batch", "state_names", "validate",
+    "StudyError", "SweepResult", "study_runs", "sweep",
 ]
 
 
@@ -455,3 +456,8 @@ def simulate_batch(items: Iterable[Union[Config, Simulation, str]], threads: Opt
                 e.index = k
                 raise e
     return results
+
+
+# ---- design studies (docs/sweep.md) ----------------------------------------------------------
+
+from ._sweep import StudyError, SweepResult, study_runs, sweep  # noqa: E402

@@ -38,6 +38,7 @@ struct VecIn {
 
 void bindLibrary(nb::module_& m);
 void bindSimulation(nb::module_& m);
+void bindSweep(nb::module_& m);  ///< bind_sweep.cpp: design studies (exodyn.sweep)
 
 }  // namespace exodyn_py
 

@@ -13,4 +13,5 @@ NB_MODULE(_exodyn, m) {
   nb::exception<exodyn_py::SingularError>(m, "SingularError", PyExc_ValueError);
   exodyn_py::bindLibrary(m);
   exodyn_py::bindSimulation(m);
+  exodyn_py::bindSweep(m);
 }

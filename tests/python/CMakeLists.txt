@@ -18,7 +18,7 @@ set(_exodyn_py_env
   "MPLBACKEND=Agg"
   "PYTHONDONTWRITEBYTECODE=1")
 
-foreach(name library config simulate batch lifetime notebook)
+foreach(name library config simulate batch lifetime notebook sweep)
   add_test(NAME python.${name}
            COMMAND "${Python_EXECUTABLE}" -m pytest -q -p no:cacheprovider
                    "${CMAKE_CURRENT_SOURCE_DIR}/test_${name}.py"

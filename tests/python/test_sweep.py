@@ -1,0 +1,95 @@
+"""exodyn.sweep (docs/sweep.md): the same study, ids and table as exosim sweep, on exosim's
+thread pool and on a Dask LocalCluster; Parquet through pyarrow."""
+
+import csv
+import io
+import math
+import os
+
+import pytest
+
+import exodyn
+from conftest import SOURCE_DIR, exosim
+
+STUDIES = SOURCE_DIR / "tests" / "cli" / "study"
+GRID = STUDIES / "grid.yaml"
+
+
+def exosim_table(study, out):
+    exosim("sweep", study, "-o", out, "-q", "-j", "2")
+    with open(os.path.join(out, "results.csv")) as f:
+        return f.read()
+
+
+def without_wall_time(text):
+    rows = list(csv.reader(io.StringIO(text)))
+    k = rows[0].index("wall_time:f64")
+    return [r[:k] + r[k + 1:] for r in rows]
+
+
+@pytest.fixture(scope="module")
+def reference(tmp_path_factory):
+    return exosim_table(GRID, str(tmp_path_factory.mktemp("exosim") / "grid"))
+
+
+def test_runs_are_exosims():
+    listed = list(csv.reader(io.StringIO(exosim("sweep", GRID, "--dry-run").stdout)))[1:]
+    runs = exodyn.study_runs(GRID)
+    assert [(int(r[0]), r[1]) for r in listed] == [(i, rid) for i, rid, _ in runs]
+    assert runs[5][2] == {"links[0].mass": listed[5][2], "F0": listed[5][3], "links[0].stiffness": listed[5][4]}
+    third = exodyn.study_runs(GRID, shard="3/3")
+    assert [rid for _, rid, _ in third] == [r[1] for r in listed if int(r[1], 16) % 3 == 2]
+
+
+def test_thread_pool_equals_exosim(reference, tmp_path):
+    res = exodyn.sweep(GRID, threads=2, out=tmp_path / "py")
+    assert without_wall_time(res.text) == without_wall_time(reference)
+    assert len(res) == 24 and res.columns[:2] == ["index", "id"]
+    assert all(s == "completed" for s in res.column("status"))
+    assert (tmp_path / "py" / "journal.csv").exists()
+    # resumed: nothing to run, the same table
+    again = exodyn.sweep(GRID, out=tmp_path / "py", resume=True)
+    assert without_wall_time(again.text) == without_wall_time(reference)
+
+
+def test_dask_local_cluster_equals_exosim(reference, tmp_path):
+    try:
+        from dask.distributed import Client, LocalCluster
+    except ImportError as e:
+        pytest.fail(f"dask.distributed is missing ({e}): tools/setup.sh installs python3-dask and python3-distributed")
+    with LocalCluster(n_workers=2, threads_per_worker=1, processes=True, dashboard_address=None) as cluster, \
+            Client(cluster) as client:
+        res = exodyn.sweep(GRID, client=client, out=tmp_path / "dask", chunk=5)
+    assert without_wall_time(res.text) == without_wall_time(reference)
+    with open(tmp_path / "dask" / "results.csv") as f:
+        assert f.read() == res.text
+
+
+def test_parquet(reference, tmp_path):
+    pq = pytest.importorskip("pyarrow.parquet", reason="pyarrow is not installed (pip install pyarrow): "
+                                                       "the Parquet output is not tested")
+    res = exodyn.sweep(GRID, threads=2, parquet=tmp_path / "grid.parquet")
+    t = pq.read_table(tmp_path / "grid.parquet")
+    assert t.column_names == res.columns
+    assert str(t.schema.field("index").type) == "int64" and str(t.schema.field("W_in").type) == "double"
+    assert str(t.schema.field("status").type) == "string"
+    ref = list(csv.reader(io.StringIO(reference)))
+    k = ref[0].index("W_in:f64")
+    assert t.column("W_in").to_pylist() == [float(r[k]) for r in ref[1:]]  # bit for bit
+
+
+def test_failed_runs_are_rows():
+    res = exodyn.sweep(STUDIES / "failing.yaml", threads=2)
+    status = res.column("status")
+    assert sorted(set(status)) == ["completed", "failed", "invalid", "singular"]
+    w = res.column("W_in")
+    assert all(math.isnan(x) == (s != "completed") for x, s in zip(w, status))
+
+
+def test_bad_study_is_located():
+    with pytest.raises(exodyn.StudyError) as e:
+        exodyn.sweep(SOURCE_DIR / "tests" / "cli" / "study_bad" / "design.yaml")
+    assert e.value.exit_code == 2
+    first = e.value.diagnostics[0]
+    assert (first.line, first.column, first.key_path) == (4, 5, "parameters[0]")
+    assert "a distribution needs a random or lhs design" in first.message
