@@ -78,6 +78,9 @@ endfunction()
 # Every case once (~2 s in Release; the n = 1000 cases allocate Data with a dense 3000 × 3000 M).
 exodyn_add_benchmark(exodyn_bench_dynamics SOURCES bench_dynamics.cpp)
 
+# Derivatives of the dynamics, analytic and by AutoDiff (issue #13); every case once (~2 s).
+exodyn_add_benchmark(exodyn_bench_derivatives SOURCES bench_derivatives.cpp)
+
 if(TARGET exodyn_sim)
   # The two scenarios and their right-hand sides (~2 s in Release); the option variants of
   # the three-link run (bdf_end_only, adams) only rerun the same model and are left out.
@@ -86,6 +89,16 @@ if(TARGET exodyn_sim)
 else()
   message(STATUS "exodyn bench: exodyn::sim is not built (EXODYN_WITH_SIM=OFF): "
                  "exodyn_bench_simulation skipped")
+endif()
+
+# exosim sweep's benchmark (docs/sweep.md, "Performance"): whole studies side by side, not
+# Google Benchmark; the test runs it briefly (--brief: 20 runs, one round, 200-run memory study).
+if(TARGET exosim_run)
+  add_executable(exodyn_bench_sweep sweep_bench.cpp)
+  target_link_libraries(exodyn_bench_sweep PRIVATE exosim_run)
+  target_compile_definitions(exodyn_bench_sweep PRIVATE EXODYN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  add_test(NAME bench.exodyn_bench_sweep COMMAND exodyn_bench_sweep --brief)
+  set_tests_properties(bench.exodyn_bench_sweep PROPERTIES LABELS bench TIMEOUT 300)
 endif()
 
 # ---- peers: the same chains in other libraries, side by side in one binary (optional) ----

@@ -23,6 +23,10 @@
 //   mass_chol/exodyn_factorMass_solveMass  computeFrames + factorMass + solveMass (O(n))
 //   id/pinocchio_rnea          RNEA
 //   id/exodyn_inverseDynamics  inverseDynamics (O(n))
+//   fdd/pinocchio_aba_derivatives      computeABADerivatives (∂q̈/∂q, ∂q̈/∂v, M⁻¹)
+//   fdd/exodyn_analytic                computeForwardDynamicsDerivatives (∂q̈/∂q, ∂q̈/∂q̇)
+//   fdd/exodyn_analytic_minv           the same and M⁻¹ (the outputs of computeABADerivatives)
+//   fdd/exodyn_autodiff                forwardDynamicsRecursive on AutoDiffScalar (n ≤ 12)
 // at n = 1, 3, 12, 100 links. After the run, tables of the ratios Pinocchio / exodyn per
 // pair and n, in real and in CPU time (this run's own figures; medians when
 // --benchmark_repetitions > 1). On a shared machine prefer the CPU-time table and
@@ -32,6 +36,7 @@
 // so both libraries are compiled by the same compiler with the same flags.
 #include <benchmark/benchmark.h>
 
+#include <pinocchio/algorithm/aba-derivatives.hpp>
 #include <pinocchio/algorithm/aba.hpp>
 #include <pinocchio/algorithm/cholesky.hpp>
 #include <pinocchio/algorithm/crba.hpp>
@@ -50,6 +55,7 @@
 #include <string>
 #include <vector>
 
+#include "bench_autodiff.hpp"
 #include "bench_common.hpp"
 #include "exodyn/exodyn.hpp"
 
@@ -104,8 +110,9 @@ PinState pinocchioState(const pin::Model& model, const exodyn::Model& em, std::u
 }
 
 enum class Op {
-  PinAba, PinAbaWorld, PinCrba, PinCrbaCholesky, PinRnea,
+  PinAba, PinAbaWorld, PinCrba, PinCrbaCholesky, PinRnea, PinAbaDerivatives,
   ExoFdRecursive, ExoFdDense, ExoMass, ExoMassLlt, ExoMassFactorSolve, ExoId,
+  ExoFdDerivatives, ExoFdDerivativesMinv,
 };
 
 /// One chain per n in both libraries, built once and shared by every Pinocchio family:
@@ -166,6 +173,9 @@ void runPinocchio(benchmark::State& st) {
       x = s.tau;
       pin::cholesky::solve(model, data, x);
       benchmark::DoNotOptimize(x.data());
+    } else if constexpr (op == Op::PinAbaDerivatives) {
+      pin::computeABADerivatives(model, data, s.q, s.v, s.tau);
+      benchmark::DoNotOptimize(data.ddq_dq.data());
     } else {
       benchmark::DoNotOptimize(pin::rnea(model, data, s.q, s.v, s.a).data());
     }
@@ -180,6 +190,7 @@ void runExodyn(benchmark::State& st) {
   const int n = static_cast<int>(st.range(0));
   const exodyn::Model m = exodyn_bench::makeChain(n);
   exodyn::Data d(m);
+  exodyn::DerivativeData dd(m);
   const exodyn_bench::State s = exodyn_bench::randomState(m);
   exodyn::forwardDynamicsRecursive(m, d, s.q, s.qd, s.Q);
   if (d.mass_factor_info != Eigen::Success) {
@@ -204,6 +215,12 @@ void runExodyn(benchmark::State& st) {
       benchmark::DoNotOptimize(exodyn::factorMass(m, d));
       exodyn::solveMass(m, d, s.Q, x);
       benchmark::DoNotOptimize(x.data());
+    } else if constexpr (op == Op::ExoFdDerivatives) {
+      benchmark::DoNotOptimize(exodyn::computeForwardDynamicsDerivatives(m, d, dd, s.q, s.qd, s.Q));
+      benchmark::DoNotOptimize(dd.ddq_dq.data());
+    } else if constexpr (op == Op::ExoFdDerivativesMinv) {
+      benchmark::DoNotOptimize(exodyn::computeForwardDynamicsDerivatives(m, d, dd, s.q, s.qd, s.Q, true));
+      benchmark::DoNotOptimize(dd.Minv.data());
     } else {
       benchmark::DoNotOptimize(exodyn::inverseDynamics(m, d, s.q, s.qd, s.qdd).data());
     }
@@ -230,7 +247,24 @@ const Entry kEntries[] = {
     {"mass_chol/exodyn_factorMass_solveMass", &runExodyn<Op::ExoMassFactorSolve>, benchmark::oN},
     {"id/pinocchio_rnea", &runPinocchio<Op::PinRnea>, benchmark::oN},
     {"id/exodyn_inverseDynamics", &runExodyn<Op::ExoId>, benchmark::oN},
+    {"fdd/pinocchio_aba_derivatives", &runPinocchio<Op::PinAbaDerivatives>, benchmark::oNSquared},
+    {"fdd/exodyn_analytic", &runExodyn<Op::ExoFdDerivatives>, benchmark::oNSquared},
+    {"fdd/exodyn_analytic_minv", &runExodyn<Op::ExoFdDerivativesMinv>, benchmark::oNSquared},
 };
+
+/// The AutoDiff route to ∂q̈/∂q, ∂q̈/∂q̇ (6n fixed-size derivatives: one registration per n).
+template <int N>
+void runExodynAutoDiff(benchmark::State& st) {
+  const exodyn::Model m = exodyn_bench::makeChain(N);
+  const exodyn_bench::State s = exodyn_bench::randomState(m);
+  exodyn_bench::AutoDiffForward<6 * N> ad(m);
+  Eigen::MatrixXd J(3 * N, 6 * N);
+  for (auto _ : st) {
+    benchmark::DoNotOptimize(ad.run(s.q, s.qd, s.Q, J).data());
+    benchmark::ClobberMemory();
+  }
+  st.counters["dof"] = 3.0 * N;
+}
 
 /// Pairs (Pinocchio, exodyn) of the ratio table.
 const char* const kPairs[][2] = {
@@ -240,6 +274,9 @@ const char* const kPairs[][2] = {
     {"mass_chol/pinocchio_crba_cholesky", "mass_chol/exodyn_massMatrix_llt"},
     {"mass_chol/pinocchio_crba_cholesky", "mass_chol/exodyn_factorMass_solveMass"},
     {"id/pinocchio_rnea", "id/exodyn_inverseDynamics"},
+    {"fdd/pinocchio_aba_derivatives", "fdd/exodyn_analytic"},
+    {"fdd/pinocchio_aba_derivatives", "fdd/exodyn_analytic_minv"},
+    {"fdd/exodyn_autodiff", "fdd/exodyn_analytic"},
 };
 
 /// The console reporter, keeping each case's real and CPU time per call [ns] for the ratio
@@ -306,6 +343,9 @@ int main(int argc, char** argv) {
     for (int n : kSizes) b->Arg(n);
     b->ArgName("n")->Complexity(e.complexity)->Unit(benchmark::kMicrosecond);
   }
+  benchmark::RegisterBenchmark("fdd/exodyn_autodiff/n:1", &runExodynAutoDiff<1>)->Unit(benchmark::kMicrosecond);
+  benchmark::RegisterBenchmark("fdd/exodyn_autodiff/n:3", &runExodynAutoDiff<3>)->Unit(benchmark::kMicrosecond);
+  benchmark::RegisterBenchmark("fdd/exodyn_autodiff/n:12", &runExodynAutoDiff<12>)->Unit(benchmark::kMicrosecond);
   exodyn_bench::addBuildContext();
   benchmark::AddCustomContext("pinocchio", PINOCCHIO_VERSION " (header-only, same flags)");
   // The ratio table needs the console reporter; with another --benchmark_format, run plainly.

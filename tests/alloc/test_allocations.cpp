@@ -171,3 +171,22 @@ TEST_CASE("no allocation in MotionInverse::compute for independent actuators", "
   CHECK(c.stop() == 0);
   CHECK(inv.efforts().allFinite());
 }
+
+TEST_CASE("no allocation in the derivatives after setup (issue #13)", "[allocations][derivatives]") {
+  for (const auto& parents : {exotest::chainParents(5), std::vector<int>{-1, 0, 1, 0, 3, -1}}) {
+    const auto model = exotest::makeModel(parents, 4);
+    exodyn::Data data(model);
+    exodyn::DerivativeData dd(model);
+    const auto s = exotest::randomState(model, 9);
+    Counting c;
+    exodyn::computeInverseDynamicsDerivatives(model, data, dd, s.q, s.qd, s.qdd);
+    exodyn::computeForwardDynamicsDerivatives(model, data, dd, s.q, s.qd, s.Q);
+    exodyn::computeForwardDynamicsDerivatives(model, data, dd, s.q, s.qd, s.Q, true);
+    exodyn::computeRegressor(model, data, dd, s.q, s.qd, s.qdd);
+    exodyn::computeInverseDynamicsParameterDerivatives(model, data, dd, s.q, s.qd, s.qdd);
+    exodyn::computeForwardDynamicsParameterDerivatives(model, data, dd, s.q, s.qd, s.Q);
+    CHECK(c.stop() == 0);
+    CHECK(dd.ddq_dq.allFinite());
+    CHECK(dd.ddq_dp.allFinite());
+  }
+}

@@ -152,6 +152,20 @@ Eigen::VectorXd forwardOf(const exodyn::Model& model, const Eigen::VectorXd& q, 
   return exodyn::forwardDynamicsRecursive(model, d, q, qd, Q);
 }
 
+/// f(model, data, dd, state) for every case and state, with a fresh workspace per case.
+template <typename F>
+void forEachCaseAndState(const F& f) {
+  for (const Case& c : cases()) {
+    exodyn::Data data(c.model);
+    exodyn::DerivativeData dd(c.model);
+    int k = 0;
+    for (const exotest::State& s : states(c.model)) {
+      INFO(c.name << ", state " << k++);
+      f(c.model, data, dd, s);
+    }
+  }
+}
+
 #define CHECK_AD(name, analytic, reference)                                              \
   do {                                                                                   \
     INFO(name << " AD rel err " << relErr(analytic, reference));                         \
@@ -166,14 +180,9 @@ Eigen::VectorXd forwardOf(const exodyn::Model& model, const Eigen::VectorXd& q, 
 }  // namespace
 
 TEST_CASE("derivatives: inverse dynamics against AutoDiff and finite differences", "[derivatives]") {
-  for (const Case& c : cases()) {
-    const exodyn::Model& model = c.model;
-    const int nq = model.nq();
-    exodyn::Data data(model);
-    exodyn::DerivativeData dd(model);
-    int k = 0;
-    for (const exotest::State& s : states(model)) {
-      INFO(c.name << ", state " << k++);
+  forEachCaseAndState([](const exodyn::Model& model, exodyn::Data& data, exodyn::DerivativeData& dd,
+                         const exotest::State& s) {
+      const int nq = model.nq();
       exodyn::computeInverseDynamicsDerivatives(model, data, dd, s.q, s.qd, s.qdd);
       const Eigen::VectorXd tau = data.tau;
       const Eigen::MatrixXd M = data.M;
@@ -192,19 +201,13 @@ TEST_CASE("derivatives: inverse dynamics against AutoDiff and finite differences
       const auto fv = centralDifference([&](const Eigen::VectorXd& x) { return inverseOf(model, s.q, x, s.qdd); }, s.qd);
       CHECK_FD("dtau_dq", dd.dtau_dq, fq);
       CHECK_FD("dtau_dv", dd.dtau_dv, fv);
-    }
-  }
+  });
 }
 
 TEST_CASE("derivatives: forward dynamics against AutoDiff and finite differences", "[derivatives]") {
-  for (const Case& c : cases()) {
-    const exodyn::Model& model = c.model;
-    const int nq = model.nq();
-    exodyn::Data data(model);
-    exodyn::DerivativeData dd(model);
-    int k = 0;
-    for (const exotest::State& s : states(model)) {
-      INFO(c.name << ", state " << k++);
+  forEachCaseAndState([](const exodyn::Model& model, exodyn::Data& data, exodyn::DerivativeData& dd,
+                         const exotest::State& s) {
+      const int nq = model.nq();
       REQUIRE(exodyn::computeForwardDynamicsDerivatives(model, data, dd, s.q, s.qd, s.Q, true) == Eigen::Success);
       CHECK(relErr(data.qdd, forwardOf(model, s.q, s.qd, s.Q)) <= 1e-14);
       const auto ma = model.cast<AD>();
@@ -228,8 +231,7 @@ TEST_CASE("derivatives: forward dynamics against AutoDiff and finite differences
       CHECK(dd.ddq_dq == dq);
       CHECK(dd.ddq_dv == dv);
       CHECK((dd.Minv.array() == 7.0).all());
-    }
-  }
+  });
 }
 
 TEST_CASE("derivatives: forward = -M^-1 times inverse (dense, independent of the O(n) solve)", "[derivatives]") {
@@ -250,15 +252,10 @@ TEST_CASE("derivatives: forward = -M^-1 times inverse (dense, independent of the
 }
 
 TEST_CASE("derivatives: parameters against AutoDiff and finite differences", "[derivatives][parameters]") {
-  for (const Case& c : cases()) {
-    const exodyn::Model& model = c.model;
-    const int np = exodyn::rules::kLinkParameters * model.nlinks();
-    const Eigen::VectorXd p = parametersOf(model);
-    exodyn::Data data(model);
-    exodyn::DerivativeData dd(model);
-    int k = 0;
-    for (const exotest::State& s : states(model)) {
-      INFO(c.name << ", state " << k++);
+  forEachCaseAndState([](const exodyn::Model& model, exodyn::Data& data, exodyn::DerivativeData& dd,
+                         const exotest::State& s) {
+      const int np = exodyn::rules::kLinkParameters * model.nlinks();
+      const Eigen::VectorXd p = parametersOf(model);
       // Seeded parameters: the AD model recomputes μ and γ from them (M1, M2).
       auto ma = withParameters<AD>(model, seeded(p, np, 0));
       ma.setGravity(constant(model.gravity(), np));
@@ -277,8 +274,7 @@ TEST_CASE("derivatives: parameters against AutoDiff and finite differences", "[d
       const auto ff = centralDifference(
           [&](const Eigen::VectorXd& x) { return forwardOf(withParameters<double>(model, x), s.q, s.qd, s.Q); }, p);
       CHECK_FD("ddq_dp", dd.ddq_dp, ff);
-    }
-  }
+  });
 }
 
 TEST_CASE("derivatives: the regressor, Q = Y pi", "[derivatives][regressor]") {
