@@ -115,6 +115,29 @@ bool writeAll(int fd, const std::string& s) {
   return true;
 }
 
+/// The design index of a table row (its cells index and id), or -1 if it is not a row of
+/// these points.
+long rowIndex(const std::string& line, const std::vector<DesignPoint>& points) {
+  const std::vector<std::string> cells = csvCells(line, 2);
+  char* tail = nullptr;
+  const long index = cells.size() == 2 ? std::strtol(cells[0].c_str(), &tail, 10) : -1;
+  if (index < 0 || index >= static_cast<long>(points.size()) || (tail && *tail) ||
+      points[static_cast<std::size_t>(index)].id != cells[1])
+    return -1;
+  return index;
+}
+
+/// DIR/results.csv: the header, then the rows in design order, written atomically.
+bool writeTable(const std::string& dir, const std::string& header, const std::map<long, std::string>& rows,
+                std::string* path, std::string* error) {
+  OutputFile table;
+  *path = dir + "/results.csv";
+  if (!table.open(*path, error)) return false;
+  table.write(header + "\n");
+  for (const auto& entry : rows) table.write(entry.second);
+  return table.commit(error);
+}
+
 }  // namespace
 
 std::optional<SweepRunner> SweepRunner::make(const Study& study, Diagnostics& diag, int* exit_code) {
@@ -399,11 +422,8 @@ class Journal {
       return kExitUsage;
     }
     for (std::size_t k = 2; k < lines.size(); ++k) {
-      const std::vector<std::string> cells = csvCells(lines[k], 2);
-      char* tail = nullptr;
-      const long index = cells.size() == 2 ? std::strtol(cells[0].c_str(), &tail, 10) : -1;
-      if (index < 0 || index >= static_cast<long>(points.size()) || (tail && *tail) ||
-          points[static_cast<std::size_t>(index)].id != cells[1]) {
+      const long index = rowIndex(lines[k], points);
+      if (index < 0) {
         *error = path + ":" + std::to_string(k + 1) + ": not a row of this study";
         return kExitUsage;
       }
@@ -493,15 +513,7 @@ SweepResult runSweep(const SweepRunner& runner, const std::vector<DesignPoint>& 
     return out;
   }
   // The table: every recorded row, in design order.
-  OutputFile table;
-  out.table = dir + "/results.csv";
-  if (!table.open(out.table, &out.error)) {
-    out.exit_code = kExitIo;
-    return out;
-  }
-  table.write(runner.header() + "\n");
-  for (const auto& [index, text] : rows) table.write(text);
-  if (!table.commit(&out.error)) out.exit_code = kExitIo;
+  if (!writeTable(dir, runner.header(), rows, &out.table, &out.error)) out.exit_code = kExitIo;
   return out;
 }
 
@@ -524,18 +536,16 @@ int mergeSweep(const SweepRunner& runner, const std::vector<DesignPoint>& points
       continue;
     }
     for (std::size_t k = 1; k < lines.size(); ++k) {
-      const std::vector<std::string> cells = csvCells(lines[k], 2);
-      char* tail = nullptr;
-      const long index = cells.size() == 2 ? std::strtol(cells[0].c_str(), &tail, 10) : -1;
-      if (index < 0 || index >= static_cast<long>(points.size()) || (tail && *tail) ||
-          points[static_cast<std::size_t>(index)].id != cells[1]) {
+      const long index = rowIndex(lines[k], points);
+      if (index < 0) {
         err << "exosim: " << path << ":" << k + 1 << ": not a row of this study\n";
         bad = true;
         continue;
       }
       const auto seen = where.find(index);
       if (seen != where.end()) {
-        err << "exosim: " << path << ":" << k + 1 << ": run " << cells[1] << " is also in " << seen->second
+        err << "exosim: " << path << ":" << k + 1 << ": run " << points[static_cast<std::size_t>(index)].id
+            << " is also in " << seen->second
             << ": the shards overlap\n";
         bad = true;
         continue;
@@ -553,14 +563,8 @@ int mergeSweep(const SweepRunner& runner, const std::vector<DesignPoint>& points
     err << "exosim: " << error << '\n';
     return kExitIo;
   }
-  OutputFile table;
-  if (!table.open(dir + "/results.csv", &error)) {
-    err << "exosim: " << error << '\n';
-    return kExitIo;
-  }
-  table.write(runner.header() + "\n");
-  for (const auto& [index, text] : rows) table.write(text);
-  if (!table.commit(&error)) {
+  std::string path;
+  if (!writeTable(dir, runner.header(), rows, &path, &error)) {
     err << "exosim: " << error << '\n';
     return kExitIo;
   }

@@ -1,7 +1,7 @@
-# 40 runs of about 0.1 s each (cli.sweep.sigint, cli.sweep.sigkill): long enough to be
+# 40 runs of about 0.05 s each (cli.sweep.sigint, cli.sweep.sigkill): long enough to be
 # interrupted in the middle.
 config: ../../../examples/three_link.yaml
-set: {simulation.t_end: 30, simulation.dt_out: 0.1}
+set: {simulation.t_end: 15, simulation.dt_out: 0.1}
 parameters:
   - path: links[0].mass
     range: {from: 7, to: 9, steps: 8}
