@@ -91,6 +91,16 @@ else()
                  "exodyn_bench_simulation skipped")
 endif()
 
+# exosim sweep's benchmark (docs/sweep.md, "Performance"): whole studies side by side, not
+# Google Benchmark; the test runs it briefly (--brief: 20 runs, one round, 200-run memory study).
+if(TARGET exosim_run)
+  add_executable(exodyn_bench_sweep sweep_bench.cpp)
+  target_link_libraries(exodyn_bench_sweep PRIVATE exosim_run)
+  target_compile_definitions(exodyn_bench_sweep PRIVATE EXODYN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  add_test(NAME bench.exodyn_bench_sweep COMMAND exodyn_bench_sweep --brief)
+  set_tests_properties(bench.exodyn_bench_sweep PROPERTIES LABELS bench TIMEOUT 300)
+endif()
+
 # ---- peers: the same chains in other libraries, side by side in one binary (optional) ----
 # Pinocchio: `pip install pin cmeel-urdfdom-headers` in a virtual environment, then configure
 # with -DCMAKE_PREFIX_PATH=<venv>/lib/python3.X/site-packages/cmeel.prefix (bench/README.md).

@@ -46,6 +46,8 @@ PACKAGES=(
   ffmpeg            # exosim animate -o run.gif / run.mp4 (docs/viewer.md) and browser.export
   python3-venv      # the Python package's virtual environment (build/venv, docs/python.md)
   python3-dev       # Python.h, for the Python package's extension module
+  python3-dask      # exodyn.sweep on a Dask cluster and its test (docs/sweep.md)
+  python3-distributed  # dask.distributed: Client, LocalCluster
 )
 
 # --only exosim: exosim's packages; CVODE as below.
@@ -150,6 +152,13 @@ if [[ -z "$only" && "${EXODYN_BUILD_PYTHON:-1}" == 1 ]]; then
       say "WARNING: this machine could not reach): the Python package is not built and its tests are"
       say "WARNING: skipped (ctest shows python.unavailable). Rerun tools/setup.sh once PyPI is reachable."
     fi
+  fi
+  # pyarrow (optional): exodyn.sweep's Parquet output (docs/sweep.md); Debian 12 has no Arrow.
+  # Below 18: later wheels need NumPy 2, Debian's is 1.24. Without it the Parquet test is skipped.
+  if [[ $python_ok == 1 ]] && ! "$venv_python" -c 'import pyarrow' 2>/dev/null; then
+    say "python: pip install 'pyarrow<18' (into $venv; optional)"
+    "$venv_python" -m pip install -q --disable-pip-version-check --retries 1 "pyarrow<18" ||
+      say "WARNING: pip install pyarrow failed: exodyn.sweep's Parquet output is not tested (python.sweep skips it)"
   fi
   if [[ $python_ok == 1 ]]; then
     cmake_args+=(-DEXODYN_BUILD_PYTHON=ON "-DPython_EXECUTABLE=$venv_python" -UEXODYN_PYTHON_UNAVAILABLE)
