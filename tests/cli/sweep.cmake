@@ -23,7 +23,7 @@ exosim_usage_test(sweep_help 0 stdout "Usage: exosim sweep" sweep --help)
 exosim_usage_test(sweep_shard 2 stderr "--shard: expected K/N with 1 <= K <= N" sweep study/grid.yaml --shard 4/3)
 exosim_usage_test(sweep_missing_study 4 stderr "cannot read 'study/no_such.yaml'" sweep study/no_such.yaml)
 if(DEFINED EXOSIM_TEST_PYTHON)
-  foreach(case IN ITEMS grid random lhs metrics shard failing sigint sigkill resume)
+  foreach(case IN ITEMS grid random lhs metrics shard failing sigint sigkill resume progress)
     add_test(NAME cli.sweep.${case}
       COMMAND ${EXOSIM_TEST_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/sweep_checks.py $<TARGET_FILE:exosim>
               ${case} ${CMAKE_CURRENT_BINARY_DIR}/sweep_work

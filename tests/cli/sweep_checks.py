@@ -25,6 +25,8 @@ Run from tests/cli (the studies are study/*.yaml). Cases:
              every id once, none run twice (the journal holds each once)
   sigkill    SIGKILL in the middle (and a torn last journal row): --resume completes it
   resume     a finished study resumed runs nothing; a DIR of another study is refused
+  progress   on a pseudo-terminal: the progress line (done / total, failures, rate, ETA),
+             erased before the closing note; -q: nothing on stderr
   plot       tools/plot_sweep.py (4th argument) on a table: a PNG; an untyped CSV: exit 1
 
 Only the standard library (Debian's python3).
@@ -437,6 +439,46 @@ def case_plot():
     p = subprocess.run([sys.executable, plot, bad, "-o", png], stdout=subprocess.PIPE, stderr=subprocess.PIPE)
     if p.returncode != 1 or b"has no type" not in p.stderr:
         fail("plot_sweep.py on an untyped CSV: exit %d, %s" % (p.returncode, p.stderr.decode()))
+
+
+def case_progress():
+    import pty
+    import re
+    try:
+        master, slave = pty.openpty()
+    except OSError as e:
+        print("sweep_checks progress: skipped: no pseudo-terminal (%s)" % e)
+        return
+    d = fresh("progress")
+    p = subprocess.Popen([EXOSIM, "sweep", "study/lhs.yaml", "-o", d, "-j", "2"], stdin=subprocess.DEVNULL,
+                         stdout=subprocess.DEVNULL, stderr=slave)
+    os.close(slave)
+    data = b""
+    while True:
+        try:
+            chunk = os.read(master, 65536)
+        except OSError:  # EIO: the child closed the terminal
+            break
+        if not chunk:
+            break
+        data += chunk
+    rc = p.wait()
+    os.close(master)
+    text = data.decode(errors="replace")
+    if rc != 0:
+        fail("exit %d: %r" % (rc, text))
+    lines = re.findall(r"\rexosim sweep: (\d+) / 20 runs  (\d+) failed  ([0-9.e+-]+) runs/s  ETA (-|\d+:\d\d:\d\d)", text)
+    if not lines or lines[0][0] != "0" or lines[-1][0] != "20":
+        fail("progress lines %r in %r" % (lines, text))
+    done = [int(l[0]) for l in lines]
+    if done != sorted(done):
+        fail("done counts not increasing: %r" % done)
+    # erased ("\r", spaces, "\r") before the closing note, which starts the line
+    if not re.search(r"\r +\rexosim sweep: 20 runs in [0-9.]+ s; table: ", text):
+        fail("the line is not erased before the closing note: %r" % text)
+    q = subprocess.run([EXOSIM, "sweep", "study/lhs.yaml", "-o", d, "--resume", "-q"], stderr=subprocess.PIPE)
+    if q.returncode != 0 or q.stderr:
+        fail("-q: exit %d, stderr %r" % (q.returncode, q.stderr))
 
 
 globals()["case_" + CASE]()
