@@ -47,14 +47,19 @@ struct DerivativeDataTpl {
   using MatrixQX = Eigen::Matrix<Scalar, Dofs, Eigen::Dynamic>;
   using Matrix3Q = Eigen::Matrix<Scalar, 3, Dofs>;
   using RowMatrix = Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+  /// The forward dynamics' outputs are row-major: the O(n) solve delivers them row by row
+  /// (all columns of one coordinate at once), so they are written without a transpose.
+  using RowMatrixQ = Eigen::Matrix<Scalar, Dofs, Dofs, Dofs == 1 ? Eigen::ColMajor : Eigen::RowMajor>;
+  using RowMatrixQX = Eigen::Matrix<Scalar, Dofs, Eigen::Dynamic, Eigen::RowMajor>;
 
   // Inverse dynamics (computeInverseDynamicsDerivatives); ∂Q/∂q̈ = M is data.M.
   MatrixQ dtau_dq, dtau_dv;
   // Forward dynamics (computeForwardDynamicsDerivatives): ∂q̈/∂q, ∂q̈/∂q̇, and M⁻¹ = ∂q̈/∂Q
-  // when asked for (otherwise left as it was).
-  MatrixQ ddq_dq, ddq_dv, Minv;
-  // Parameters (3n × 6n) and the regressor Y (3n × 7n, Q = Y π).
-  MatrixQX dtau_dp, ddq_dp, regressor;
+  // when asked for (otherwise left as it was); row-major.
+  RowMatrixQ ddq_dq, ddq_dv, Minv;
+  // Parameters (3n × 6n; ∂q̈/∂p row-major) and the regressor Y (3n × 7n, Q = Y π).
+  MatrixQX dtau_dp, regressor;
+  RowMatrixQX ddq_dp;
 
   // Per link j, 3 × 3 blocks side by side (columns 3j … 3j+2): ∂a_j/∂(φ_j, ψ_j, l_j) and
   // ∂a_j/∂(φ̇_j, ψ̇_j, l̇_j) in the world (D1, D3); J_j (columns l c e_φ, l e_ψ, u); the
@@ -68,7 +73,8 @@ struct DerivativeDataTpl {
 
   explicit DerivativeDataTpl(const Model& model) {
     const int n = model.nlinks(), nq = 3 * n;
-    for (MatrixQ* m : {&dtau_dq, &dtau_dv, &ddq_dq, &ddq_dv, &Minv}) m->setZero(nq, nq);
+    for (MatrixQ* m : {&dtau_dq, &dtau_dv}) m->setZero(nq, nq);
+    for (RowMatrixQ* m : {&ddq_dq, &ddq_dv, &Minv}) m->setZero(nq, nq);
     dtau_dp.setZero(nq, rules::kLinkParameters * n);
     ddq_dp.setZero(nq, rules::kLinkParameters * n);
     regressor.setZero(nq, rules::kInertialParameters * n);
@@ -172,6 +178,32 @@ void linkPartials(const ModelTpl<Scalar, N>& model, const DataTpl<Scalar, N>& da
   }
 }
 
+/// Three rows at once: d_r = A(r, ·) · (s_0, s_1, s_2) (assign) or d_r −= it, r = 0, 1, 2, over
+/// m columns — one pass over the columns, each source value loaded once. The six rows must
+/// not overlap (EIGEN_RESTRICT: the loops vectorize without alias checks).
+template <typename Scalar>
+void applyRows3(const Eigen::Matrix<Scalar, 3, 3>& A, const Scalar* EIGEN_RESTRICT s0,
+                const Scalar* EIGEN_RESTRICT s1, const Scalar* EIGEN_RESTRICT s2, Scalar* EIGEN_RESTRICT d0,
+                Scalar* EIGEN_RESTRICT d1, Scalar* EIGEN_RESTRICT d2, int m, bool assign) {
+  const Scalar a00 = A(0, 0), a01 = A(0, 1), a02 = A(0, 2), a10 = A(1, 0), a11 = A(1, 1), a12 = A(1, 2),
+               a20 = A(2, 0), a21 = A(2, 1), a22 = A(2, 2);
+  if (assign) {
+    for (int c = 0; c < m; ++c) {
+      const Scalar x0 = s0[c], x1 = s1[c], x2 = s2[c];
+      d0[c] = a00 * x0 + a01 * x1 + a02 * x2;
+      d1[c] = a10 * x0 + a11 * x1 + a12 * x2;
+      d2[c] = a20 * x0 + a21 * x1 + a22 * x2;
+    }
+  } else {
+    for (int c = 0; c < m; ++c) {
+      const Scalar x0 = s0[c], x1 = s1[c], x2 = s2[c];
+      d0[c] -= a00 * x0 + a01 * x1 + a02 * x2;
+      d1[c] -= a10 * x0 + a11 * x1 + a12 * x2;
+      d2[c] -= a20 * x0 + a21 * x1 + a22 * x2;
+    }
+  }
+}
+
 /// O3 for many right-hand sides at once: solves K X = Y for the first `m` columns of
 /// dd.rhs (overwritten) into dd.sol, rows 3i … 3i+2 being link i's rod vector, with the
 /// factor of factorMass in data — the sweeps of detail::solveRodSystem (Aᵀ, elimination
@@ -184,12 +216,10 @@ void solveRodSystemColumns(const ModelTpl<Scalar, N>& model, const DataTpl<Scala
   const int n = model.nlinks();
   auto& X = dd.rhs;
   auto& V = dd.sol;
-  // dst (rows 3d…) += sign · A · src (rows 3s…), row by row.
-  auto apply = [m](const Matrix3& A, const auto& src, int s, auto& dst, int d, Scalar sign) {
-    for (int r = 0; r < 3; ++r)
-      dst.row(3 * d + r).head(m) += (sign * A(r, 0)) * src.row(3 * s).head(m) +
-                                    (sign * A(r, 1)) * src.row(3 * s + 1).head(m) +
-                                    (sign * A(r, 2)) * src.row(3 * s + 2).head(m);
+  // dst (rows 3d…) −= A · src (rows 3s…); `assign`: dst = A · src (different rows).
+  auto apply = [m](const Matrix3& A, const auto& src, int s, auto& dst, int d, bool assign) {
+    applyRows3(A, &src(3 * s, 0), &src(3 * s + 1, 0), &src(3 * s + 2, 0), &dst(3 * d, 0), &dst(3 * d + 1, 0),
+               &dst(3 * d + 2, 0), m, assign);
   };
   for (int i = 0; i < n; ++i) {
     const int p = model.parent(i);
@@ -200,13 +230,12 @@ void solveRodSystemColumns(const ModelTpl<Scalar, N>& model, const DataTpl<Scala
     if (p == kBase) continue;
     const Matrix3 Lm = data.fd_coupling.template block<3, 3>(0, 3 * i) * data.fd_pivot_inv.template block<3, 3>(0, 3 * i);
     dd.elimination.template block<3, 3>(0, 3 * i) = Lm;
-    apply(Lm, X, i, X, p, Scalar(-1));
+    apply(Lm, X, i, X, p, false);
   }
   for (int i = 0; i < n; ++i) {
     const int p = model.parent(i);
-    if (p != kBase) apply(Matrix3(data.fd_coupling.template block<3, 3>(0, 3 * i)), V, p, X, i, Scalar(-1));
-    V.middleRows(3 * i, 3).leftCols(m).setZero();
-    apply(Matrix3(data.fd_pivot_inv.template block<3, 3>(0, 3 * i)), X, i, V, i, Scalar(1));
+    if (p != kBase) apply(Matrix3(data.fd_coupling.template block<3, 3>(0, 3 * i)), V, p, X, i, false);
+    apply(Matrix3(data.fd_pivot_inv.template block<3, 3>(0, 3 * i)), X, i, V, i, true);
   }
   for (int i = n - 1; i >= 0; --i) {
     const int p = model.parent(i);
@@ -219,16 +248,16 @@ void solveRodSystemColumns(const ModelTpl<Scalar, N>& model, const DataTpl<Scala
 template <typename Scalar, int N, typename Out>
 void rodRowsToCoordinates(const ModelTpl<Scalar, N>& model, const DataTpl<Scalar, N>& data,
                           const DerivativeDataTpl<Scalar, N>& dd, int col0, int m, Scalar sign, Out& out) {
+  static_assert(Out::IsRowMajor, "rodRowsToCoordinates writes whole rows");
   const auto& V = dd.sol;
   for (int i = 0; i < model.nlinks(); ++i) {
-    const Scalar &l = data.length[i];
-    const Scalar wf = sign / (l * data.cos_psi[i]), wp = sign / l;  // J3
-    const auto &ef = data.e_phi.col(i), &ep = data.e_psi.col(i), &u = data.u.col(i);
-    const auto r0 = V.row(3 * i).segment(col0, m), r1 = V.row(3 * i + 1).segment(col0, m),
-               r2 = V.row(3 * i + 2).segment(col0, m);
-    out.row(model.idxPhi(i)) = wf * (ef[0] * r0 + ef[1] * r1 + ef[2] * r2);
-    out.row(model.idxPsi(i)) = wp * (ep[0] * r0 + ep[1] * r1 + ep[2] * r2);
-    out.row(model.idxLength(i)) = sign * (u[0] * r0 + u[1] * r1 + u[2] * r2);
+    const Scalar& l = data.length[i];
+    Eigen::Matrix<Scalar, 3, 3> T;  // sign · J_i⁻¹ = sign · diag(1/(l cos ψ), 1/l, 1) [e_φ e_ψ u]ᵀ (J3)
+    T.row(0) = (sign / (l * data.cos_psi[i])) * data.e_phi.col(i).transpose();
+    T.row(1) = (sign / l) * data.e_psi.col(i).transpose();
+    T.row(2) = sign * data.u.col(i).transpose();
+    applyRows3(T, &V(3 * i, col0), &V(3 * i + 1, col0), &V(3 * i + 2, col0), &out(model.idxPhi(i), 0),
+               &out(model.idxPsi(i), 0), &out(model.idxLength(i), 0), m, true);
   }
 }
 
@@ -402,9 +431,11 @@ Eigen::ComputationInfo computeForwardDynamicsDerivatives(const ModelTpl<Scalar, 
     const Matrix3 Yv = Jit * ddata.own_dv.template block<3, 3>(0, 3 * j) - beta * (Av - u * (u.transpose() * Av));
     for (int b = 0; b < 3; ++b) {
       const int col = detail::coordinateIndex(model, j, b);
-      ddata.rhs.block(3 * j, col, 3, 1) = Yq.col(b);
-      ddata.rhs.block(3 * j, nq + col, 3, 1) = Yv.col(b);
-      if (with_inverse_mass) ddata.rhs.block(3 * j, 2 * nq + col, 3, 1) = Jit.col(b);
+      for (int r = 0; r < 3; ++r) {
+        ddata.rhs(3 * j + r, col) = Yq(r, b);
+        ddata.rhs(3 * j + r, nq + col) = Yv(r, b);
+        if (with_inverse_mass) ddata.rhs(3 * j + r, 2 * nq + col) = Jit(r, b);
+      }
     }
   }
   detail::solveRodSystemColumns(model, data, ddata, m);
@@ -412,8 +443,10 @@ Eigen::ComputationInfo computeForwardDynamicsDerivatives(const ModelTpl<Scalar, 
   for (int j = 0; j < n; ++j)
     for (int b = 0; b < 3; ++b) {
       const int col = detail::coordinateIndex(model, j, b);
-      ddata.sol.block(3 * j, col, 3, 1) += ddata.acc_dq.col(3 * j + b);
-      ddata.sol.block(3 * j, nq + col, 3, 1) += ddata.acc_dv.col(3 * j + b);
+      for (int r = 0; r < 3; ++r) {
+        ddata.sol(3 * j + r, col) += ddata.acc_dq(r, 3 * j + b);
+        ddata.sol(3 * j + r, nq + col) += ddata.acc_dv(r, 3 * j + b);
+      }
     }
   detail::rodRowsToCoordinates(model, data, ddata, 0, nq, Scalar(-1), ddata.ddq_dq);
   detail::rodRowsToCoordinates(model, data, ddata, nq, nq, Scalar(-1), ddata.ddq_dv);
@@ -467,10 +500,12 @@ Eigen::ComputationInfo computeForwardDynamicsParameterDerivatives(const ModelTpl
   detail::parameterColumnsFromRegressor(model, ddata);
   const int n = model.nlinks(), m = rules::kLinkParameters * n;
   for (int i = 0; i < n; ++i)  // B⁻ᵀ ∂Q/∂p, link by link (J4)
-    for (int c = 0; c < m; ++c)
-      ddata.rhs.block(3 * i, c, 3, 1) = rodJacobianInverseTransposeTimes(
+    for (int c = 0; c < m; ++c) {
+      const Eigen::Matrix<Scalar, 3, 1> z = rodJacobianInverseTransposeTimes(
           data, i, Scalar(ddata.dtau_dp(model.idxPhi(i), c)), Scalar(ddata.dtau_dp(model.idxPsi(i), c)),
           Scalar(ddata.dtau_dp(model.idxLength(i), c)));
+      for (int r = 0; r < 3; ++r) ddata.rhs(3 * i + r, c) = z[r];
+    }
   detail::solveRodSystemColumns(model, data, ddata, m);
   detail::rodRowsToCoordinates(model, data, ddata, 0, m, Scalar(-1), ddata.ddq_dp);
   return data.mass_factor_info;
