@@ -27,6 +27,19 @@ namespace {
   std::fprintf(stderr, "fuzz_config: broken invariant: %s\n", what);
   std::abort();
 }
+
+/// Well-formed UTF-8 (what exosim's messages must be, whatever the input's bytes).
+bool validUtf8(const std::string& s) {
+  for (std::size_t i = 0; i < s.size();) {
+    const auto c = static_cast<unsigned char>(s[i]);
+    const std::size_t len = c < 0x80 ? 1 : c >= 0xc2 && c <= 0xdf ? 2 : c >= 0xe0 && c <= 0xef ? 3 : c >= 0xf0 && c <= 0xf4 ? 4 : 0;
+    if (len == 0 || i + len > s.size()) return false;
+    for (std::size_t k = 1; k < len; ++k)
+      if ((static_cast<unsigned char>(s[i + k]) & 0xc0) != 0x80) return false;
+    i += len;
+  }
+  return true;
+}
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
@@ -39,8 +52,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     at = end + 1;
   }
   const exosim::LoadResult r = exosim::loadConfig(text, "fuzz.yaml", options);
-  for (const std::string& line : r.diagnostics.lines())
+  for (const std::string& line : r.diagnostics.lines()) {
     if (line.empty()) broken("an empty diagnostic");
+    if (!validUtf8(line)) broken("a diagnostic that is not UTF-8 (a key's bytes echoed raw)");
+  }
   if (!r.ok()) {
     if (r.diagnostics.empty()) broken("the config did not load, and nothing says why");
     return 0;
@@ -59,6 +74,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const std::optional<exosim::EvalResult> e = exosim::evaluate(c, diag);
   if (e) {
     if (exosim::evalJson(*e).empty()) broken("empty eval JSON");
+    for (const std::string& w : exosim::runWarnings(c, *e, 3e9, 1e8, 2e9))  // exosim run's warnings
+      if (w.empty() || !validUtf8(w)) broken("an empty or non-UTF-8 warning");
   } else if (diag.empty()) {
     broken("evaluate failed, and nothing says why");
   }

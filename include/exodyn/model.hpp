@@ -73,6 +73,13 @@ class ModelTpl {
     return static_cast<int>(links_.size()) - 1;
   }
 
+  /// Appends the links of `links` with one update of the coefficients: O(n) in all, where
+  /// n calls of addLink (each updating them, O(n)) take O(n²).
+  void addLinks(const std::vector<Link>& links) {
+    links_.insert(links_.end(), links.begin(), links.end());
+    refresh();
+  }
+
   void setLink(int i, const Link& link) {
     links_.at(static_cast<std::size_t>(i)) = link;
     refresh();

@@ -51,6 +51,7 @@ add_library(exosim_core STATIC
   overrides.cpp
   schema.cpp
   signal_reader.cpp
+  signals.cpp
   simulation_block.cpp
   sweep_study.cpp
   symbolic.cpp

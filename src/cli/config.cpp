@@ -45,6 +45,52 @@ std::string tabHint(const std::string& text, const YAML::Mark& mark) {
   return "";
 }
 
+/// Why `text` is not YAML text, "" if it may be: "BYTE: a NUL byte (a binary file?)" or
+/// "BYTE: invalid UTF-8 (byte 0xff)", BYTE the offset of the first bad byte. YAML is
+/// UTF-8 (or UTF-16/32 with a BOM, which exosim does not take); checked before yaml-cpp,
+/// which would report binary garbage as odd syntax ("unknown escape character").
+std::string notYamlText(const std::string& text) {
+  static const char* const hex = "0123456789abcdef";
+  const std::size_t n = text.size();
+  for (std::size_t i = 0; i < n;) {
+    const auto c = static_cast<unsigned char>(text[i]);
+    if (c == 0) return std::to_string(i) + ": a NUL byte (a binary file?)";
+    if (c < 0x80) {
+      ++i;
+      continue;
+    }
+    std::size_t len = c >= 0xc2 && c <= 0xdf ? 2 : c >= 0xe0 && c <= 0xef ? 3 : c >= 0xf0 && c <= 0xf4 ? 4 : 0;
+    bool ok = len > 0 && i + len <= n;
+    for (std::size_t k = 1; ok && k < len; ++k) ok = (static_cast<unsigned char>(text[i + k]) & 0xc0) == 0x80;
+    if (ok && len == 3) {  // no overlong forms, no surrogates
+      const auto c1 = static_cast<unsigned char>(text[i + 1]);
+      ok = !(c == 0xe0 && c1 < 0xa0) && !(c == 0xed && c1 >= 0xa0);
+    }
+    if (ok && len == 4) {
+      const auto c1 = static_cast<unsigned char>(text[i + 1]);
+      ok = !(c == 0xf0 && c1 < 0x90) && !(c == 0xf4 && c1 >= 0x90);
+    }
+    if (!ok) return std::to_string(i) + ": invalid UTF-8 (byte 0x" + hex[c >> 4] + hex[c & 15] + "; YAML files are UTF-8)";
+    i += len;
+  }
+  return "";
+}
+
+/// The line and column of the byte offset that starts `why` (notYamlText).
+SourceMark textMark(const std::string& text, const std::string& why) {
+  const std::size_t at = std::stoul(why.substr(0, why.find(':')));
+  SourceMark m{1, 1};
+  for (std::size_t i = 0; i < at && i < text.size(); ++i) {
+    if (text[i] == '\n') {
+      ++m.line;
+      m.column = 1;
+    } else if ((static_cast<unsigned char>(text[i]) & 0xc0) != 0x80) {
+      ++m.column;
+    }
+  }
+  return m;
+}
+
 /// The directory part of a file name ("" for a bare name).
 std::string directoryOf(const std::string& path) {
   const std::size_t slash = path.rfind('/');
@@ -60,6 +106,10 @@ LoadResult loadConfig(const std::string& text, const std::string& source, const 
   cfg.source = source;
   ReadContext ctx{res.diagnostics, cfg.marks};
   YAML::Node doc;
+  if (const std::string why = notYamlText(text); !why.empty()) {
+    res.diagnostics.error(textMark(text, why), "", "not a YAML text file: " + why.substr(why.find(':') + 2));
+    return res;
+  }
   try {
     bool stuck = false;
     const std::vector<YAML::Mark> starts = documentStarts(text, &stuck);
@@ -100,7 +150,8 @@ LoadResult loadConfig(const std::string& text, const std::string& source, const 
   return res;
 }
 
-bool readTextFile(const std::string& path, std::string* text, std::string* error) {
+bool readTextFile(const std::string& path, std::string* text, std::string* error, std::size_t max_bytes,
+                  const char* what_kind) {
   const bool is_stdin = path == "-";
   const std::string what = is_stdin ? std::string("standard input") : "'" + path + "'";
   errno = 0;
@@ -112,7 +163,15 @@ bool readTextFile(const std::string& path, std::string* text, std::string* error
   std::string out;
   char buf[1 << 16];
   std::size_t k = 0;
-  while ((k = std::fread(buf, 1, sizeof buf, f)) > 0) out.append(buf, k);
+  while ((k = std::fread(buf, 1, sizeof buf, f)) > 0) {
+    out.append(buf, k);
+    if (max_bytes > 0 && out.size() > max_bytes) {
+      if (!is_stdin) std::fclose(f);
+      *error = "cannot read " + what + ": more than " + std::to_string(max_bytes >> 20) + " MiB, the most " +
+               what_kind + " may have";
+      return false;
+    }
+  }
   const bool failed = std::ferror(f) != 0;
   const int err = errno;
   if (!is_stdin) std::fclose(f);

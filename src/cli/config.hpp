@@ -113,6 +113,13 @@ bool checkRunSettings(const Config& cfg, std::ostream& err);
 
 /// Reads a whole file ("-" is standard input). On failure returns false and sets `error`
 /// to "cannot read 'x.yaml': No such file or directory".
-bool readTextFile(const std::string& path, std::string* text, std::string* error);
+/// With `max_bytes` > 0 a longer file (or input) is refused: "cannot read 'x.yaml': more
+/// than 16 MiB, the most a config file may have".
+bool readTextFile(const std::string& path, std::string* text, std::string* error, std::size_t max_bytes = 0,
+                  const char* what_kind = "a file");
+
+/// The size cap of a config file (docs/config.md, "Limits"): 16 MiB, far above any model
+/// (a 10,000-link config is about 2 MiB) and far below what fills memory when parsed.
+constexpr std::size_t kMaxConfigFileSize = std::size_t{16} << 20;
 
 }  // namespace exosim

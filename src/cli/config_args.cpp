@@ -23,7 +23,7 @@ void addConfigArgs(CLI::App& cmd, ConfigArgs& args, const ConfigArgsOptions& opt
 
 std::optional<Config> loadConfigArgs(const ConfigArgs& args, int* exit_code) {
   std::string text, error;
-  if (!readTextFile(args.path, &text, &error)) {
+  if (!readTextFile(args.path, &text, &error, kMaxConfigFileSize, "a config file")) {
     std::cerr << "exosim: " << error << '\n';
     *exit_code = kExitIo;
     return std::nullopt;
@@ -34,7 +34,8 @@ std::optional<Config> loadConfigArgs(const ConfigArgs& args, int* exit_code) {
   LoadResult loaded = loadConfig(text, source, options);
   if (!loaded.ok()) {
     loaded.diagnostics.print(std::cerr);
-    *exit_code = kExitUsage;
+    // Only files the config names that cannot be read (a table): 4, as for the config itself.
+    *exit_code = loaded.diagnostics.onlyIo() ? kExitIo : kExitUsage;
     return std::nullopt;
   }
   return std::move(loaded.config);

@@ -63,6 +63,14 @@ struct StagedLink {
   KeyPath angle_key_path;
 };
 
+/// "schema_version, angles, ...": the keys of a table, in its order (from the schema, so
+/// that a new key is named too).
+std::string keyList(const KeyTable& keys) {
+  std::string out;
+  for (const KeySpec& k : keys) out += (out.empty() ? "" : ", ") + std::string(k.name);
+  return out;
+}
+
 bool isInteger(const std::string& s) {
   if (s.empty()) return false;
   for (std::size_t i = (s[0] == '-' || s[0] == '+') ? 1 : 0; i < s.size(); ++i)
@@ -76,8 +84,7 @@ class Loader {
       : ctx_(ctx), cfg_(cfg), signals_(ctx, cfg, base_dir) {}
 
   void run(const YAML::Node& doc) {
-    MapReader root(ctx_, doc, KeyPath(), rootKeys(),
-                   "a map of top-level keys (schema_version, gravity, links, simulation)", {1, 1});
+    MapReader root(ctx_, doc, KeyPath(), rootKeys(), "a map of top-level keys (" + keyList(rootKeys()) + ")", {1, 1});
     if (!root.ok()) return;
     if (root.has("schema_version")) readSchemaVersion(root);
     if (root.has("angles")) readAngles(root);  // before the links, whose angles it scales
@@ -408,7 +415,7 @@ class Loader {
   void build() {
     const int n = static_cast<int>(links_.size());
     for (const StagedLink& s : links_) {
-      cfg_.model.addLink(s.link);
+      links.push_back(s.link);
       cfg_.names.push_back(s.link.name);
       cfg_.inputs.push_back(s.inputs);
     }
@@ -417,11 +424,14 @@ class Loader {
     cfg_.joints.setBaseFrame(cfg_.chart);  // the roots' axes are in the user's world
     for (int i = 0; i < n; ++i) {
       const StagedLink& s = links_[static_cast<std::size_t>(i)];
+    std::vector<exodyn::Link> links;  // added at once: O(n) (Model::addLinks)
+    links.reserve(links_.size());
       cfg_.joints.setJoint(i, s.joint);
       cfg_.joints_given |= s.joint_given;
     }
     // The actuators `exosim inverse` solves for, in exosim run's column order.
     using A = exodyn::MotionActuator;
+    cfg_.model.addLinks(links);
     for (int i = 0; i < n; ++i) {
       const StagedLink& s = links_[static_cast<std::size_t>(i)];
       if (s.torque_declared[0]) cfg_.actuators.push_back({A::Kind::TorquePhi, i, 0});

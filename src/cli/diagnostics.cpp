@@ -8,13 +8,39 @@
 namespace exosim {
 
 namespace {
-/// Control characters (a quoted key may hold a newline) escaped, so that every message
-/// stays on one line.
+/// The length of the valid UTF-8 sequence at s[i] (1 for ASCII), 0 if it is not one.
+std::size_t utf8Length(const std::string& s, std::size_t i) {
+  const auto c = static_cast<unsigned char>(s[i]);
+  if (c < 0x80) return 1;
+  const std::size_t len = c >= 0xc2 && c <= 0xdf ? 2 : c >= 0xe0 && c <= 0xef ? 3 : c >= 0xf0 && c <= 0xf4 ? 4 : 0;
+  if (len == 0 || i + len > s.size()) return 0;
+  for (std::size_t k = 1; k < len; ++k)
+    if ((static_cast<unsigned char>(s[i + k]) & 0xc0) != 0x80) return 0;
+  const auto c1 = static_cast<unsigned char>(s[i + 1]);
+  if ((c == 0xe0 && c1 < 0xa0) || (c == 0xed && c1 >= 0xa0) || (c == 0xf0 && c1 < 0x90) || (c == 0xf4 && c1 >= 0x90))
+    return 0;
+  return len;
+}
+
+/// Control characters (a quoted key may hold a newline) and bytes that are not UTF-8 (a
+/// key of a Latin-1 file) escaped as \xNN, so that every message stays one line of text.
 std::string oneLine(const std::string& s) {
   std::string out;
-  for (char ch : s) {
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    const char ch = s[i];
     const auto c = static_cast<unsigned char>(ch);
-    if (c == '\n') {
+    if (c >= 0x80) {
+      const std::size_t len = utf8Length(s, i);
+      if (len > 0) {
+        out.append(s, i, len);
+        i += len - 1;
+      } else {
+        static const char* const hex = "0123456789abcdef";
+        out += "\\x";
+        out += hex[c >> 4];
+        out += hex[c & 15];
+      }
+    } else if (c == '\n') {
       out += "\\n";
     } else if (c == '\t') {
       out += "\\t";
@@ -37,7 +63,7 @@ std::string formatDiagnostic(const std::string& source_in, const Diagnostic& d_i
   const std::string source = oneLine(!d_in.file.empty()     ? d_in.file
                                      : d_in.mark.origin > 0 ? overrideLabel(d_in.mark.origin)
                                                             : source_in);
-  const Diagnostic d{d_in.mark, oneLine(d_in.path), oneLine(d_in.message), d_in.file, d_in.anchor};
+  const Diagnostic d{d_in.mark, oneLine(d_in.path), oneLine(d_in.message), d_in.file, d_in.anchor, d_in.io};
   std::string out = source;
   if (d.mark.known()) {
     out += ":" + std::to_string(d.mark.line) + ":" + std::to_string(d.mark.column);

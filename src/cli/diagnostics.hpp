@@ -39,6 +39,7 @@ struct Diagnostic {
   std::string message;
   std::string file;   ///< empty: the Diagnostics' source
   SourceMark anchor;  ///< where in the config `file` is named (when `file` is set)
+  bool io = false;    ///< an input file that could not be read (exit code 4, not 2)
 };
 
 /// "file:line:col: path: message" (parts that are unknown are left out); `source` unless
@@ -61,6 +62,18 @@ class Diagnostics {
   void errorIn(const std::string& file, SourceMark mark, SourceMark anchor, const KeyPath& path,
                const std::string& message) {
     items_.push_back({mark, path.str(), message, file, anchor});
+  }
+
+  /// An input file named by the config could not be read (missing, unreadable, too large).
+  void ioError(SourceMark mark, const KeyPath& path, const std::string& message) {
+    items_.push_back({mark, path.str(), message, std::string(), SourceMark{}, true});
+  }
+  /// Every message is an ioError: the config is fine but a file it names cannot be read
+  /// (exit code 4; any other message makes it 2).
+  bool onlyIo() const {
+    for (const Diagnostic& d : items_)
+      if (!d.io) return false;
+    return !items_.empty();
   }
 
   bool empty() const { return items_.empty(); }

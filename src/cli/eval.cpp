@@ -1,12 +1,15 @@
 #include "eval.hpp"
 
 #include <cmath>
+#include <cstdio>
 
 #include <exodyn/dynamics.hpp>
 #include <exodyn/energy.hpp>
 #include <exodyn/rules/mass.hpp>
 
 #include "json.hpp"
+#include "loader.hpp"
+#include "output_formats.hpp"
 
 namespace exosim {
 
@@ -28,6 +31,65 @@ std::string firstNonFinite(const std::string& name, const Eigen::MatrixXd& v) {
 }
 
 }  // namespace
+
+std::size_t estimatedColumns(const Config& config) {
+  const std::size_t n = static_cast<std::size_t>(config.nlinks());
+  const bool joint_angles = config.joints_given || config.chart_given;
+  return 1 + 9 * n + (joint_angles ? 4 * n : 0) + 5 + config.actuators.size();
+}
+
+std::vector<std::string> runWarnings(const Config& cfg, const EvalResult& ev, double output_bytes,
+                                     double output_rows, double max_output) {
+  std::vector<std::string> out;
+  const exodyn::Model& m = cfg.model;
+  constexpr double kTwoPi = 2 * 3.14159265358979323846;
+  int fastest = -1;
+  double omega = 0;
+  for (int i = 0; i < cfg.nlinks(); ++i) {
+    // Only elastic links have a length of their own (prescribed and rigid ones impose it).
+    if (cfg.inputs[static_cast<std::size_t>(i)].length_mode != exodyn::LengthMode::Elastic) continue;
+    const exodyn::Link& l = m.link(i);
+    if (!(l.stiffness > 0)) {
+      out.push_back(Config::linkPath(i).str() + ": " + cfg.linkLabel(i) +
+                    " is elastic with stiffness 0: a free slider, nothing holds its length (gravity "
+                    "and the swing stretch it without bound); give it a stiffness, or length: {mode: "
+                    "prescribed}");
+      continue;
+    }
+    const double w = std::sqrt(l.stiffness / ev.M_diagonal[m.idxLength(i)]);
+    if (std::isfinite(w) && w > omega) {
+      omega = w;
+      fastest = i;
+    }
+  }
+  if (fastest >= 0 && cfg.has_t_end) {
+    const double steps = kStepsPerPeriod * omega / kTwoPi * cfg.simulation.t_end;
+    if (steps > kManySteps) {
+      char buf[64];
+      std::snprintf(buf, sizeof buf, "%.3g", steps);
+      std::string w = Config::linkPath(fastest).str() + ": the axial oscillation of " + cfg.linkLabel(fastest) +
+                      " at " + rounded(omega) + " rad/s (period " + rounded(kTwoPi / omega) +
+                      " s) makes the run take about " + buf + " solver steps to t_end = " +
+                      shortestDecimal(cfg.simulation.t_end) + " s (" + rounded(kStepsPerPeriod) +
+                      " a period)";
+      if (steps > static_cast<double>(cfg.simulation.max_steps))
+        w += ", more than simulation.max_steps = " + std::to_string(cfg.simulation.max_steps) +
+             " (the run will stop there, exit 3)";
+      out.push_back(w + "; a lower stiffness, a prescribed length or a shorter t_end runs faster");
+    }
+  }
+  if (output_bytes > kLargeOutput || output_bytes > max_output) {
+    char rows[64];
+    std::snprintf(rows, sizeof rows, "%.4g", output_rows);
+    std::string w = "simulation: the trajectory will be about " + formatSize(output_bytes) + " (" + rows +
+                    " rows of t_end / dt_out)";
+    if (output_bytes > max_output)
+      w += ", more than --max-output " + formatSize(max_output) +
+           ": exosim run refuses it (exit 5) unless --max-output raises the limit";
+    out.push_back(w);
+  }
+  return out;
+}
 
 std::optional<EvalResult> evaluate(const Config& config, Diagnostics& diag,
                                    const EvalOptions& options) {

@@ -47,6 +47,26 @@ inline EvalOptions evalOptionsFor(int n, bool force_mass_matrix = false) {
 std::optional<EvalResult> evaluate(const Config& config, Diagnostics& diag,
                                    const EvalOptions& options = EvalOptions{});
 
+/// The number of trajectory columns exosim run writes for this config (docs/config.md, "The
+/// columns"): t, 6n coordinates and rates, 3n distal ends, the joint angles and rates when a
+/// joint is not the chart's (4n), 5 energies, one column per actuator (estimated as declared).
+std::size_t estimatedColumns(const Config& config);
+
+/// Above this estimated size a run's output is worth a warning: 1 GiB.
+constexpr double kLargeOutput = 1024.0 * 1024 * 1024;
+/// Above this many estimated solver steps a run is worth a warning.
+constexpr double kManySteps = 1e6;
+/// Solver steps a period of the fastest axial oscillation takes, in the estimate.
+constexpr double kStepsPerPeriod = 10;
+
+/// What will surprise in a run of `config` (docs/config.md, "Warnings"), printed by
+/// `exosim validate` and at the start of `exosim run`: an elastic link without stiffness
+/// (a free slider), an axial oscillation so fast that the run takes millions of steps (the
+/// estimate: kStepsPerPeriod steps a period up to t_end), an output of `output_bytes`
+/// larger than kLargeOutput or `max_output`. Each a located message without the file name.
+std::vector<std::string> runWarnings(const Config& config, const EvalResult& ev, double output_bytes,
+                                     double output_rows, double max_output);
+
 /// The JSON object of docs/config.md (one object, newline-terminated); "M" is null when
 /// not computed.
 std::string evalJson(const EvalResult& r);

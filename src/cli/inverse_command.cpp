@@ -85,8 +85,9 @@ int runInverse(const InverseArgs& args) {
     const Eigen::VectorXd row = r.rows.row(s).transpose();
     writer->row(row.data(), rows);
   }
-  writer->end(rows);
-  out.write(rows);
+  std::string tail;
+  writer->end(tail);
+  out.write(writer->headerAtEnd() ? tail + rows : rows + tail);
   if (!args.summary.empty()) summary.write(sizingJson(cfg, motion, r, args.settings, args.motion));
   if (!args.report.empty()) report.write(sizingMarkdown(cfg, motion, r, args.settings, args.motion));
   if (out.failed() || summary.failed() || report.failed() || !out.commit(&error) ||

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <csignal>
 #include <cstdlib>
+#include <new>
 #include <stdexcept>
 #include <iostream>
 #include <string>
@@ -18,6 +19,7 @@
 #include "commands.hpp"
 #include "diagnostics.hpp"
 #include "exit_codes.hpp"
+#include "signals.hpp"
 
 #ifndef EXOSIM_YAML_CPP_VERSION
 #define EXOSIM_YAML_CPP_VERSION "unknown"
@@ -37,12 +39,20 @@ std::string versionText() {
          "CLI11 " + CLI11_VERSION;
 }
 
+#if defined(__GNUC__)
+// Before main and the static constructors of the other files (CLI11's, yaml-cpp's), to
+// make the window small in which a signal still has its default action (while the system
+// loads exosim, before any of its code runs: then it dies of the signal, writing nothing).
+__attribute__((constructor(101))) void installSignalHandlersEarly() { exosim::installSignalHandlers(); }
+#endif
+
 }  // namespace
 
 int main(int argc, char** argv) {
-  // Beyond a file size limit (`ulimit -f`) a write then fails with EFBIG and takes the
-  // path of any failed write (exit 4, temporary removed) instead of SIGXFSZ killing exosim.
-  std::signal(SIGXFSZ, SIG_IGN);
+  // First: SIGINT/SIGTERM end exosim at any moment with their message and exit code, and
+  // beyond a file size limit (`ulimit -f`) a write fails with EFBIG (exit 4, temporary
+  // removed) instead of SIGXFSZ killing exosim (signals.hpp).
+  exosim::installSignalHandlers();
   CLI::App app{
       "exosim: the equations of motion of spatial rod systems with links of variable length "
       "(exodyn)",
@@ -95,6 +105,11 @@ int main(int argc, char** argv) {
       const int rc = run();
       if (rc >= 0) return rc;
     }
+  } catch (const std::bad_alloc&) {
+    // Not a bug: the input (a model, a table, a run) is larger than the memory allowed.
+    std::cerr << "exosim: out of memory: the input is too large for the memory available "
+                 "(ulimit -v, the machine's RAM); nothing was written\n";
+    return exosim::kExitLimit;
   } catch (const std::exception& e) {
     std::cerr << "exosim: internal error: " << e.what() << '\n';
     return exosim::kExitInternal;

@@ -1,6 +1,7 @@
 #include "output_file.hpp"
 
 #include "exit_codes.hpp"
+#include "signals.hpp"
 
 #include <fcntl.h>
 #include <sys/stat.h>
@@ -77,6 +78,7 @@ bool OutputFile::open(const std::string& path, std::string* error) {
     return false;
   }
   temp_ = buf.data();
+  slot_ = registerTemporary(temp_);
   // mkstemp creates the file 0600; give it the mode of the file it replaces, or the mode
   // a plain creat() would give a new file.
   if (replaces) {
@@ -92,6 +94,8 @@ bool OutputFile::open(const std::string& path, std::string* error) {
     ::close(fd);
     ::unlink(temp_.c_str());
     temp_.clear();
+    forgetTemporary(slot_);
+    slot_ = -1;
     *error = describeError(err);
     return false;
   }
@@ -161,10 +165,14 @@ bool OutputFile::commit(std::string* error, bool replace) {
   if (failed_) {
     ::unlink(temp_.c_str());
     temp_.clear();
+    forgetTemporary(slot_);
+    slot_ = -1;
     *error = describeError(errno_);
     return false;
   }
   temp_.clear();
+  forgetTemporary(slot_);
+  slot_ = -1;
   return true;
 }
 
@@ -173,6 +181,74 @@ void OutputFile::abandon() {
   file_ = nullptr;
   if (!temp_.empty()) ::unlink(temp_.c_str());
   temp_.clear();
+  forgetTemporary(slot_);
+  slot_ = -1;
+}
+
+Spool::~Spool() {
+  if (file_) std::fclose(file_);
+}
+
+bool Spool::open(const std::string& output_path, std::string* error) {
+  std::string dir;
+  if (output_path == "-") {
+    const char* tmp = std::getenv("TMPDIR");
+    dir = tmp && *tmp ? tmp : "/tmp";
+  } else {
+    const std::size_t slash = output_path.rfind('/');
+    dir = slash == std::string::npos ? "." : output_path.substr(0, slash == 0 ? 1 : slash);
+  }
+  what_ = output_path == "-" ? std::string("standard output") : "'" + output_path + "'";
+  std::string pattern = dir + "/.exosim-rows.XXXXXX";
+  std::vector<char> buf(pattern.begin(), pattern.end());
+  buf.push_back('\0');
+  const int fd = ::mkstemp(buf.data());
+  if (fd < 0) {
+    *error = "cannot write " + what_ + ": its scratch file in '" + dir + "': " + std::strerror(errno);
+    return false;
+  }
+  ::unlink(buf.data());  // nothing to remove later, whatever ends exosim
+  file_ = ::fdopen(fd, "w+b");
+  if (!file_) {
+    *error = "cannot write " + what_ + ": its scratch file in '" + dir + "': " + std::strerror(errno);
+    ::close(fd);
+    return false;
+  }
+  return true;
+}
+
+bool Spool::write(const std::string& s) {
+  if (failed_ || !file_) return false;
+  if (!s.empty() && std::fwrite(s.data(), 1, s.size(), file_) != s.size()) {
+    failed_ = true;
+    errno_ = errno;
+  }
+  return !failed_;
+}
+
+bool Spool::copyTo(OutputFile& out, std::string* error) {
+  if (!file_) return false;
+  if (!failed_ && (std::fflush(file_) != 0 || std::fseek(file_, 0, SEEK_SET) != 0)) {
+    failed_ = true;
+    errno_ = errno;
+  }
+  std::vector<char> chunk(1 << 20);
+  while (!failed_ && !out.failed()) {
+    const std::size_t k = std::fread(chunk.data(), 1, chunk.size(), file_);
+    if (k > 0) out.write(chunk.data(), k);
+    if (k < chunk.size()) {
+      if (std::ferror(file_)) {
+        failed_ = true;
+        errno_ = errno;
+      }
+      break;
+    }
+  }
+  std::fclose(file_);
+  file_ = nullptr;
+  // The rows are the output's: a failure to keep them (a full disk, `ulimit -f`) is its.
+  if (failed_) *error = "cannot write " + what_ + ": " + std::strerror(errno_ ? errno_ : EIO);
+  return !failed_ && !out.failed();
 }
 
 int writeStdout(const std::string& text) {

@@ -53,6 +53,31 @@ class OutputFile {
   bool direct_ = false;  ///< not a regular file: no temporary, no rename
   bool failed_ = false;
   int errno_ = 0;
+  int slot_ = -1;  ///< the temporary's slot in the signal handler's list (signals.hpp)
+};
+
+/// A scratch file for text that must be written after other text that is known only
+/// later (the rows of an OpenSim .sto file, whose header gives their number): created in
+/// `dir` and unlinked at once, so that nothing is left behind whatever happens, and copied
+/// into an OutputFile at the end. Keeps the memory of a long run bounded.
+class Spool {
+ public:
+  Spool() = default;
+  Spool(const Spool&) = delete;
+  Spool& operator=(const Spool&) = delete;
+  ~Spool();
+  /// The directory of `output_path` ("-": $TMPDIR, else /tmp). False, `error` set, on failure.
+  bool open(const std::string& output_path, std::string* error);
+  bool write(const std::string& s);
+  bool failed() const { return failed_; }
+  /// Copies everything written into `out` (then closes); false if a read or write failed.
+  bool copyTo(OutputFile& out, std::string* error);
+
+ private:
+  std::FILE* file_ = nullptr;
+  bool failed_ = false;
+  int errno_ = 0;
+  std::string what_;  ///< the output, as messages name it
 };
 
 /// Writes `text` to standard output and flushes it: kExitOk, or kExitIo after saying on

@@ -2,6 +2,9 @@
 
 #include <cctype>
 #include <cmath>
+#include <cstdio>
+#include <limits>
+#include <ostream>
 #include <stdexcept>
 
 #include "json.hpp"
@@ -98,41 +101,97 @@ class JsonLinesWriter final : public TrajectoryWriter {
 };
 
 /// OpenSim's Storage format, version 1 (docs/config.md, "OpenSim .sto"): the header
-/// states the number of rows, so the rows are kept until end().
+/// states the number of rows, so it is end()'s text; the caller writes it before the rows,
+/// which it kept aside (headerAtEnd()).
 class StoWriter final : public TrajectoryWriter {
  public:
   using TrajectoryWriter::TrajectoryWriter;
+  bool headerAtEnd() const override { return true; }
   void begin(std::string&) override {}
-  void row(const double* v, std::string&) override {
+  void row(const double* v, std::string& out) override {
     for (std::size_t k = 0; k < columns_.size(); ++k) {
-      if (k) body_ += '\t';
-      appendShortestDecimal(body_, v[k]);
+      if (k) out += '\t';
+      appendShortestDecimal(out, v[k]);
     }
-    body_ += '\n';
+    out += '\n';
     ++rows_;
   }
   void end(std::string& out) override {
-    std::string header = "exosim\nversion=1\nnRows=" + std::to_string(rows_) +
-                         "\nnColumns=" + std::to_string(columns_.size()) + "\ninDegrees=no\nendheader\ntime";
+    out += "exosim\nversion=1\nnRows=" + std::to_string(rows_) + "\nnColumns=" + std::to_string(columns_.size()) +
+           "\ninDegrees=no\nendheader\ntime";
     for (std::size_t k = 1; k < columns_.size(); ++k) {
-      header += '\t';
-      header += columns_[k];
+      out += '\t';
+      out += columns_[k];
     }
-    header += '\n';
-    // The body can be as large as the file: move it rather than copy it.
-    body_.insert(0, header);
-    if (out.empty())
-      out.swap(body_);
-    else
-      out += body_;
-    std::string().swap(body_);
+    out += '\n';
   }
-
- private:
-  std::string body_;
 };
 
 }  // namespace
+
+double estimatedRows(double t_end, double dt_out) {
+  if (!(t_end > 0) || !(dt_out > 0)) return 1;
+  return std::ceil(t_end / dt_out * (1 - 1e-12)) + 1;
+}
+
+double estimatedBytes(OutputFormat format, std::size_t ncolumns, double name_chars, double rows) {
+  const double cols = static_cast<double>(ncolumns);
+  // JSON Lines: "name": before each number, {} around the row.
+  const double per_row = format == OutputFormat::JsonLines ? cols * (kBytesPerNumber + name_chars + 3) + 2
+                                                           : cols * kBytesPerNumber;
+  return rows * per_row;
+}
+
+double estimatedBytes(OutputFormat format, const std::vector<std::string>& columns, double rows) {
+  double chars = 0;
+  for (const std::string& c : columns) chars += static_cast<double>(c.size());
+  const double mean = columns.empty() ? 0.0 : chars / static_cast<double>(columns.size());
+  return estimatedBytes(format, columns.size(), mean, rows);
+}
+
+std::optional<double> parseSize(const std::string& text) {
+  if (text == "none") return std::numeric_limits<double>::infinity();
+  std::size_t used = 0;
+  double v = 0;
+  try {
+    v = std::stod(text, &used);
+  } catch (const std::exception&) {
+    return std::nullopt;
+  }
+  std::string unit = text.substr(used);
+  for (char& c : unit) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+  double scale = 1;
+  if (unit.empty() || unit == "B") scale = 1;
+  else if (unit == "K" || unit == "KB" || unit == "KIB") scale = 1024.0;
+  else if (unit == "M" || unit == "MB" || unit == "MIB") scale = 1024.0 * 1024;
+  else if (unit == "G" || unit == "GB" || unit == "GIB") scale = 1024.0 * 1024 * 1024;
+  else if (unit == "T" || unit == "TB" || unit == "TIB") scale = 1024.0 * 1024 * 1024 * 1024;
+  else return std::nullopt;
+  if (!(v >= 0) || !std::isfinite(v)) return std::nullopt;
+  return v * scale;
+}
+
+std::optional<double> maxOutputOption(const std::string& text, std::ostream& err) {
+  if (text.empty()) return kDefaultMaxOutput;
+  const std::optional<double> v = parseSize(text);
+  if (!v)
+    err << "exosim: --max-output: expected a size (bytes, or with K, M, G, T: 500M, 10G) or none, found '" << text
+        << "'\n";
+  return v;
+}
+
+std::string formatSize(double bytes) {
+  static const char* const units[] = {"bytes", "KiB", "MiB", "GiB", "TiB", "PiB", "EiB"};
+  std::size_t u = 0;
+  while (bytes >= 1024 && u + 1 < sizeof units / sizeof units[0]) {
+    bytes /= 1024;
+    ++u;
+  }
+  char buf[64];
+  if (u == 0) std::snprintf(buf, sizeof buf, "%.0f bytes", bytes);
+  else std::snprintf(buf, sizeof buf, "%.3g %s", bytes, units[u]);
+  return buf;
+}
 
 std::unique_ptr<TrajectoryWriter> makeTrajectoryWriter(OutputFormat format, std::vector<std::string> columns) {
   checkColumns(columns);

@@ -2,7 +2,9 @@
 // as CSV, JSON Lines or OpenSim .sto, optionally a JSON summary, with a progress line on a
 // terminal (docs/config.md, "exosim run"). Built with exodyn::sim.
 #include <algorithm>
+#include <limits>
 #include <chrono>
+#include <cmath>
 #include <csignal>
 #include <cstdio>
 #include <cstring>
@@ -13,6 +15,8 @@
 #include <vector>
 
 #include <sys/ioctl.h>
+#include <sys/stat.h>
+#include <sys/statvfs.h>
 #include <unistd.h>
 
 #include <exodyn/names.hpp>
@@ -26,71 +30,12 @@
 #include "output_file.hpp"
 #include "output_formats.hpp"
 #include "run_core.hpp"
+#include "signals.hpp"
+#include "eval.hpp"
 
 namespace exosim {
 
 namespace {
-
-// ---- signals ---------------------------------------------------------------------------
-// The first SIGINT (or SIGTERM) stops the run before the simulator's next internal step
-// (SimulationOptions::stop_flag) or at the next output sample, whichever comes first; the
-// rows so far are kept and the files renamed into place. A second one ends the process at once, after removing the temporary files (unlink
-// and _exit are async-signal-safe).
-
-volatile std::sig_atomic_t g_signal = 0;
-constexpr std::size_t kMaxTemp = 2;
-char g_temp[kMaxTemp][4096];
-
-extern "C" void onSignal(int sig) {
-  if (g_signal != 0) {
-    for (auto& t : g_temp)
-      if (t[0]) ::unlink(t);
-    ::_exit(128 + sig);
-  }
-  g_signal = sig;
-}
-
-void rememberTemp(std::size_t slot, const std::string& path) {
-  if (slot >= kMaxTemp) return;
-  if (path.size() + 1 > sizeof g_temp[slot]) return;
-  std::memcpy(g_temp[slot], path.c_str(), path.size() + 1);
-}
-void forgetTemps() {
-  for (auto& t : g_temp) t[0] = '\0';
-}
-
-class SignalGuard {
- public:
-  SignalGuard() {
-    g_signal = 0;
-    forgetTemps();
-    struct sigaction sa {};
-    sa.sa_handler = onSignal;
-    sigemptyset(&sa.sa_mask);
-    // SA_RESTART: a write blocked on a full pipe resumes after the handler instead of
-    // failing with EINTR (which would turn an interruption into exit 4).
-    sa.sa_flags = SA_RESTART;
-    sigaction(SIGINT, &sa, &old_int_);
-    sigaction(SIGTERM, &sa, &old_term_);
-    struct sigaction ign {};
-    ign.sa_handler = SIG_IGN;
-    sigemptyset(&ign.sa_mask);
-    sigaction(SIGPIPE, &ign, &old_pipe_);  // a closed pipe is a write error (exit 4)
-  }
-  ~SignalGuard() {
-    sigaction(SIGINT, &old_int_, nullptr);
-    sigaction(SIGTERM, &old_term_, nullptr);
-    sigaction(SIGPIPE, &old_pipe_, nullptr);
-    forgetTemps();
-  }
-  SignalGuard(const SignalGuard&) = delete;
-  SignalGuard& operator=(const SignalGuard&) = delete;
-
- private:
-  struct sigaction old_int_ {}, old_term_ {}, old_pipe_ {};
-};
-
-const char* signalName(int sig) { return sig == SIGINT ? "SIGINT" : sig == SIGTERM ? "SIGTERM" : "a signal"; }
 
 // ---- the progress line (docs/config.md, "The progress line") -----------------------------
 
@@ -161,8 +106,25 @@ struct RunArgs {
   std::string summary;
   std::string format;  ///< "" : from the output's extension
   std::string html;    ///< --html: the viewer of the run (docs/viewer.md)
+  std::string max_output;  ///< --max-output SIZE ("": kDefaultMaxOutput)
   bool quiet = false;
 };
+
+/// A character device (/dev/null): its output is not stored, so neither bounded nor checked.
+bool isDevice(const std::string& path) {
+  struct stat st {};
+  return path != "-" && ::stat(path.c_str(), &st) == 0 && S_ISCHR(st.st_mode);
+}
+
+/// The free bytes of the file system that holds `path` (its directory), or infinity if
+/// not known.
+double freeBytesFor(const std::string& path) {
+  const std::size_t slash = path.rfind('/');
+  const std::string dir = slash == std::string::npos ? "." : path.substr(0, slash == 0 ? 1 : slash);
+  struct statvfs vfs {};
+  if (::statvfs(dir.c_str(), &vfs) != 0) return std::numeric_limits<double>::infinity();
+  return static_cast<double>(vfs.f_bavail) * static_cast<double>(vfs.f_frsize);
+}
 
 int runRun(const RunArgs& args) {
   int load_rc = kExitOk;
@@ -187,51 +149,101 @@ int runRun(const RunArgs& args) {
     std::cerr << "exosim: " << error << '\n';
     return kExitUsage;
   }
+  const std::optional<double> max_output_arg = maxOutputOption(args.max_output, std::cerr);
+  if (!max_output_arg) return kExitUsage;
+  const double max_output = *max_output_arg;
+  // What validate and eval reject (a vertical link, M not positive definite) is bad config
+  // here too: exit 2, as there, rather than a simulation failure at t = 0.
+  Diagnostics diag(cfg.source);
+  const std::optional<EvalResult> ev = evaluate(cfg, diag, EvalOptions{false});
+  if (!ev) {
+    diag.print(std::cerr);
+    return kExitUsage;
+  }
   RunViewer viewer(cfg, args.html);
   if (const int rc = viewer.check(args.output); rc != kExitOk) return rc;
   const bool to_terminal = (args.output == "-" || args.summary == "-") && ::isatty(1);
+
+  exodyn::sim::Simulator sim = makeSimulator(cfg, signalFlag());
+  const std::unique_ptr<TrajectoryWriter> writer = makeTrajectoryWriter(*format, trajectoryColumns(sim.system()));
+  // The output's size, estimated before anything is written (docs/config.md, "Output size").
+  const bool stored = !isDevice(args.output);
+  const double rows_expected = estimatedRows(cfg.simulation.t_end, cfg.simulation.dt_out);
+  const double bytes = stored ? estimatedBytes(*format, writer->columns(), rows_expected) : 0.0;
+  for (const std::string& w : runWarnings(cfg, *ev, bytes, rows_expected, max_output))
+    std::cerr << cfg.source << ": warning: " << w << '\n';
+  if (bytes > max_output) {
+    std::cerr << "exosim: the trajectory would be about " << formatSize(bytes) << " (" << rows_expected
+              << " rows of " << writer->columns().size() << " columns, " << formatName(*format)
+              << "), more than --max-output " << formatSize(max_output)
+              << "; give --max-output SIZE (or none) to write it, or a larger simulation.dt_out\n";
+    return kExitLimit;
+  }
+  // `--max-output none` (a run meant to be stopped) checks no free space either.
+  if (stored && args.output != "-" && !std::isinf(max_output)) {
+    // A .sto file's rows are kept aside beside it until its header is written: twice the size.
+    const double needed = bytes * (writer->headerAtEnd() ? 2 : 1);
+    const double free_bytes = freeBytesFor(args.output);
+    if (needed > free_bytes) {
+      std::cerr << "exosim: the trajectory would need about " << formatSize(needed) << " on the file system of '"
+                << args.output << "', which has " << formatSize(free_bytes)
+                << " free; free some space or write elsewhere\n";
+      return kExitLimit;
+    }
+  }
   ProgressLine progress(!args.quiet && ::isatty(2) && !to_terminal, cfg.simulation.t_end);
 
-  SignalGuard signals;
   OutputFile out, summary;
   if (!out.open(args.output, &error)) {
     std::cerr << "exosim: " << error << '\n';
     return kExitIo;
   }
-  rememberTemp(0, out.tempPath());
   if (!args.summary.empty()) {
     if (!summary.open(args.summary, &error)) {
       std::cerr << "exosim: " << error << '\n';
       return kExitIo;
     }
-    rememberTemp(1, summary.tempPath());
   }
-
-  exodyn::sim::Simulator sim = makeSimulator(cfg, &g_signal);
-  const std::unique_ptr<TrajectoryWriter> writer = makeTrajectoryWriter(*format, trajectoryColumns(sim.system()));
+  // The rows of a .sto file wait in a scratch file (not in memory) for their header.
+  Spool spool;
+  const bool spooled = writer->headerAtEnd();
+  if (spooled && !spool.open(args.output, &error)) {
+    std::cerr << "exosim: " << error << '\n';
+    return kExitIo;
+  }
+  auto emit = [&](const std::string& t) { return spooled ? spool.write(t) : out.write(t); };
   std::string text;
   writer->begin(text);
-  out.write(text);
+  emit(text);
   text.clear();
 
+  // From here the first SIGINT/SIGTERM stops the run within a solver step, the rows kept.
+  DeferSignals signals;
   double last_t = 0.0;
   const exodyn::sim::SimulationResult res =
       simulateRows(sim, cfg.q, cfg.qd, [&](const std::vector<double>& values, double t) {
-        if (g_signal != 0 || out.failed()) return false;
+        if (pendingSignal() != 0 || out.failed() || spool.failed()) return false;
         writer->row(values.data(), text);
-        const bool written = out.write(text);
+        const bool written = emit(text);
         text.clear();
         if (!written) return false;
         viewer.row(writer->columns(), values);
         last_t = t;
         progress.update(t);
-        return g_signal == 0;
+        return pendingSignal() == 0;
       });
   progress.clear();
   const long rows = writer->rows();
   writer->end(text);
   out.write(text);
   std::string().swap(text);
+  std::string spool_error;
+  if (spooled && !spool.copyTo(out, &spool_error) && !out.failed()) {
+    out.abandon();
+    summary.abandon();
+    std::cerr << "exosim: " << spool_error << '\n';
+    return kExitIo;
+  }
 
   if (out.failed()) {  // e.g. a full disk: no partial file is left
     out.commit(&error);
@@ -240,7 +252,7 @@ int runRun(const RunArgs& args) {
     return kExitIo;
   }
   exodyn::sim::SimulationResult reported = res;
-  const int sig = g_signal;
+  const int sig = pendingSignal();
   if (res.status == exodyn::sim::SimulationStatus::Stopped && sig != 0)
     reported.message = std::string("interrupted by ") + signalName(sig) + " at t = " +
                        shortestDecimal(res.t_final) + " s";
@@ -305,6 +317,11 @@ CommandAction addRunCommand(CLI::App& app) {
                   "also write the viewer of the run, a self-contained HTML file (exosim animate, "
                   "docs/viewer.md); without -o the trajectory is then not written")
       ->type_name("FILE");
+  cmd->add_option("--max-output", args->max_output,
+                  "refuse (exit 5) a trajectory estimated larger than SIZE (bytes, or 500M, 10G, 2T; "
+                  "none: no limit and no free-space check; default 2G); the estimate: rows t_end / dt_out + 1, 22 bytes a "
+                  "number (docs/config.md, \"Output size\")")
+      ->type_name("SIZE");
   cmd->add_flag("-q,--quiet", args->quiet,
                 "no progress line, and no notes after an error on what was written (the error "
                 "messages stay)");

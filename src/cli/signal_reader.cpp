@@ -217,13 +217,13 @@ std::optional<exodyn::Signal> SignalReader::readTable(const MapReader& kind, con
   // Only regular files of sane size: a device (/dev/zero) or a FIFO could block or never end.
   struct stat st {};
   if (::stat(path.c_str(), &st) == 0 && !S_ISREG(st.st_mode)) {
-    ctx_.diag.error(m.valueMark("file"), m.path("file"),
+    ctx_.diag.ioError(m.valueMark("file"), m.path("file"),
                     "cannot read '" + path + "': " +
                         (S_ISDIR(st.st_mode) ? "Is a directory" : "not a regular file"));
     return std::nullopt;
   }
   if (::stat(path.c_str(), &st) == 0 && st.st_size > kMaxTableFileSize) {
-    ctx_.diag.error(m.valueMark("file"), m.path("file"),
+    ctx_.diag.ioError(m.valueMark("file"), m.path("file"),
                     "cannot read '" + path + "': " + std::to_string(st.st_size) +
                         " bytes, more than a table file may have (" +
                         std::to_string(kMaxTableFileSize) + ")");
@@ -231,7 +231,7 @@ std::optional<exodyn::Signal> SignalReader::readTable(const MapReader& kind, con
   }
   std::string text, error;
   if (!readTextFile(path, &text, &error)) {
-    ctx_.diag.error(m.valueMark("file"), m.path("file"), error);
+    ctx_.diag.ioError(m.valueMark("file"), m.path("file"), error);
     return std::nullopt;
   }
   // The file is read even if a setting is wrong: its own errors are reported too.

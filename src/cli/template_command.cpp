@@ -65,17 +65,19 @@ std::string templateText(int n) {
     if (first)
       t += "    length: {mode: elastic}  # default: l is a degree of freedom (spring, damper, force.axial);\n"
            "                           # {mode: prescribed, delta: SIGNAL} imposes l = rest_length + delta(t)\n"
-           "                           # [m] (then no initial.length, length_rate or force.axial)\n";
+           "                           # [m] (the template writes no key that mode forbids: switching\n"
+           "                           # needs no other edit)\n";
     else
       t += "    length: {mode: elastic}  # the default\n";
     t += "    initial:               # the state at t = 0 (defaults: 0; length: rest_length)\n";
     t += std::string("      phi: ") + (first ? "2.84159" : "3.14159") +
          "         # rad: azimuth, from x in the x-y plane" + (first ? " (pi - 0.3: swung out)" : " (pi: hanging)") + "\n";
     t += "      psi: 0.0             # rad: elevation above the x-y plane\n"
-         "      length: 0.4          # m, > 0, default rest_length\n"
          "      phi_rate: 0.0        # rad/s\n"
-         "      psi_rate: 0.0        # rad/s\n"
-         "      length_rate: 0.0     # m/s\n";
+         "      psi_rate: 0.0        # rad/s\n";
+    if (first)
+      t += "      # length: 0.4        # m, > 0, default rest_length; and length_rate (m/s, default 0):\n"
+           "                           # elastic links only, so left to their defaults here\n";
     if (first)
       t += "    force:                 # the generalized forces (default 0), each a SIGNAL:\n"
            "                           #   a number; {sine: {offset: 0, amplitude: A, omega: W, phase: 0}};\n"
@@ -84,9 +86,9 @@ std::string templateText(int n) {
            "                           #   motor {pd: {kp: 50, kd: 5, reference: SIGNAL [rad]}}\n"
            "      phi: 0.0             # N m, on phi (not a joint torque: phi is absolute)\n"
            "      psi: 0.0             # N m, on psi\n"
-           "      axial: 0.0           # N, along the link (elastic links only)\n";
+           "      # axial: 0.0         # N, along the link (elastic links only; default 0)\n";
     else
-      t += "    force: {phi: 0.0, psi: 0.0, axial: 0.0}   # N m, N m, N\n";
+      t += "    force: {phi: 0.0, psi: 0.0}   # N m, N m\n";
   }
   t += "\n"
        "simulation:                 # the settings of exosim run (eval and validate check them)\n"

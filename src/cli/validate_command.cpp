@@ -17,6 +17,7 @@
 #include "eval.hpp"
 #include "exit_codes.hpp"
 #include "output_file.hpp"
+#include "output_formats.hpp"
 #include "json.hpp"
 
 namespace exosim {
@@ -28,6 +29,7 @@ constexpr double kPi = 3.14159265358979323846;
 struct ValidateArgs {
   ConfigArgs config;
   std::string format = "text";
+  std::string max_output;  ///< --max-output SIZE, as exosim run's ("": its default)
 };
 
 /// The axial oscillation of one elastic link with a spring (docs/config.md, "exosim
@@ -336,7 +338,14 @@ int runValidate(const ValidateArgs& args) {
     diag.print(std::cerr);
     return kExitUsage;
   }
-  const Summary s = summarize(*cfg, *ev);
+  const std::optional<double> max_output_arg = maxOutputOption(args.max_output, std::cerr);
+  if (!max_output_arg) return kExitUsage;
+  const double max_output = *max_output_arg;
+  Summary s = summarize(*cfg, *ev);
+  // What will surprise in exosim run, as it warns at its start (CSV assumed for the size).
+  const double rows = cfg->has_t_end ? estimatedRows(cfg->simulation.t_end, cfg->simulation.dt_out) : 0.0;
+  const double bytes = estimatedBytes(OutputFormat::Csv, estimatedColumns(*cfg), 6.0, rows);
+  for (const std::string& w : runWarnings(*cfg, *ev, bytes, rows, max_output)) s.warnings.push_back(w);
   if (const int rc_out = writeStdout(args.format == "json" ? json(s) : text(s)); rc_out != kExitOk)
     return rc_out;
   for (const std::string& w : s.warnings) std::cerr << cfg->source << ": warning: " << w << '\n';
@@ -363,3 +372,7 @@ CommandAction addValidateCommand(CLI::App& app) {
 }
 
 }  // namespace exosim
+  cmd->add_option("--max-output", args->max_output,
+                  "warn when exosim run's trajectory (CSV) is estimated larger than SIZE, as run "
+                  "--max-output (default 2G)")
+      ->type_name("SIZE");

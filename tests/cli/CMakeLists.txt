@@ -261,3 +261,6 @@ if(CMAKE_CXX_FLAGS MATCHES "-fsanitize=")
 endif()
 get_property(exosim_cli_tests DIRECTORY PROPERTY TESTS)
 set_tests_properties(${exosim_cli_tests} PROPERTIES TIMEOUT ${exosim_cli_timeout} LABELS cli)
+
+# The robustness suite, label robust (tests/robust/robust.cmake).
+include(${CMAKE_CURRENT_SOURCE_DIR}/../robust/robust.cmake)

@@ -214,7 +214,7 @@ def main():
                     fail("%s was changed" % path)
         no_temporaries(WORK)
     elif CASE == "blocked_pipe":
-        p = subprocess.Popen([EXOSIM, "run", "run/long.yaml", "--format", FMT], stdout=subprocess.PIPE,
+        p = subprocess.Popen([EXOSIM, "run", "run/long.yaml", "--format", FMT, "--max-output", "none"], stdout=subprocess.PIPE,
                              stderr=subprocess.PIPE)
         time.sleep(1.0)  # the run fills the pipe (64 KiB) in a fraction of that
         if p.poll() is not None:

@@ -100,7 +100,8 @@ def main():
     except OSError as e:
         master = slave = None
         print("check_signal %s %s: no pseudo-terminal (%s): stderr on a pipe" % (SIG, FMT, e))
-    cmd = [EXOSIM, "run", CONFIG, "-o", out, "--summary", summ]
+    # --max-output none: the run is endless by design (docs/config.md, "Output size").
+    cmd = [EXOSIM, "run", CONFIG, "-o", out, "--summary", summ, "--max-output", "none"]
     if master is None:
         p = subprocess.Popen(cmd, stdin=subprocess.DEVNULL, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
         try:
@@ -134,6 +135,8 @@ def main():
     if rc != 128 + SIGNUM:
         fail("exit %d, expected %d; stderr: %r" % (rc, 128 + SIGNUM, seen[-300:]))
     text = seen.decode(errors="replace")
+    # The run's warnings at its start (millions of steps, a huge output) are expected.
+    text = "".join(l for l in text.splitlines(True) if ": warning: " not in l)
     msg = "exosim: interrupted by SIG%s at t = " % SIG
     at = text.find(msg)
     if at < 0:

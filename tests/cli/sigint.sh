@@ -14,7 +14,8 @@ fail() { echo "sigint.sh: $*" >&2; exit 1; }
 
 rm -rf "$work" && mkdir -p "$work" || fail "cannot create $work"
 out=$work/out.csv summary=$work/summary.json
-"$exosim" run "$config" -o "$out" --summary "$summary" 2>"$work/stderr" &
+# --max-output none: the run is endless by design (its warnings, on stderr, are expected).
+"$exosim" run "$config" -o "$out" --summary "$summary" --max-output none 2>"$work/stderr" &
 pid=$!
 
 # Wait (up to 30 s) for rows in the temporary file .out.csv.XXXXXX: the run has started.

@@ -8,6 +8,8 @@
 #include <string>
 #include <vector>
 
+#include <cmath>
+
 #include "output_formats.hpp"
 
 using exosim::OutputFormat;
@@ -28,7 +30,7 @@ std::string writeAll(OutputFormat format, const std::vector<std::string>& column
     text.clear();
   }
   w->end(text);
-  all += text;
+  all = w->headerAtEnd() ? text + all : all + text;
   CHECK(w->rows() == static_cast<long>(rows.size()));
   return all;
 }
@@ -108,16 +110,36 @@ TEST_CASE("OpenSim .sto: the Storage header with the row count, then tab-separat
         "exosim\nversion=1\nnRows=0\nnColumns=2\ninDegrees=no\nendheader\ntime\tphi_1\n");
 }
 
-TEST_CASE("the .sto writer holds its rows until end()", "[output]") {
+TEST_CASE("the .sto writer streams its rows and gives the header at end()", "[output]") {
+  // Rows as they come (the caller keeps them in a Spool, not in memory), the header with
+  // their number at the end (issue #11: a .sto run kept every row in memory).
   const auto w = exosim::makeTrajectoryWriter(OutputFormat::Sto, {"t", "x"});
+  CHECK(w->headerAtEnd());
+  CHECK_FALSE(exosim::makeTrajectoryWriter(OutputFormat::Csv, {"t", "x"})->headerAtEnd());
   std::string text;
   w->begin(text);
+  CHECK(text.empty());
   const double r[2] = {0.5, 2.0};
   w->row(r, text);
-  CHECK(text.empty());
-  text = "prefix|";  // end() appends when `out` is not empty
+  CHECK(text == "0.5\t2\n");
+  text = "prefix|";  // end() appends
   w->end(text);
-  CHECK(text == "prefix|exosim\nversion=1\nnRows=1\nnColumns=2\ninDegrees=no\nendheader\ntime\tx\n0.5\t2\n");
+  CHECK(text == "prefix|exosim\nversion=1\nnRows=1\nnColumns=2\ninDegrees=no\nendheader\ntime\tx\n");
+}
+
+TEST_CASE("output size estimates and --max-output sizes", "[output]") {
+  CHECK(exosim::estimatedRows(2.0, 0.01) == 201);
+  CHECK(exosim::estimatedRows(1.0, 0.3) == 5);  // 0, 0.3, 0.6, 0.9 and t_end
+  CHECK(exosim::estimatedBytes(OutputFormat::Csv, std::size_t{10}, 5.0, 100) == 100 * 10 * exosim::kBytesPerNumber);
+  CHECK(exosim::estimatedBytes(OutputFormat::JsonLines, std::size_t{10}, 5.0, 1) > exosim::estimatedBytes(OutputFormat::Csv, std::size_t{10}, 5.0, 1));
+  CHECK(*exosim::parseSize("100") == 100);
+  CHECK(*exosim::parseSize("2K") == 2048);
+  CHECK(*exosim::parseSize("1.5GiB") == 1.5 * 1024 * 1024 * 1024);
+  CHECK(*exosim::parseSize("3mb") == 3 * 1024.0 * 1024);
+  CHECK(std::isinf(*exosim::parseSize("none")));
+  for (const char* bad : {"", "x", "-1", "1Q", "nan"}) CHECK_FALSE(exosim::parseSize(bad));
+  CHECK(exosim::formatSize(512) == "512 bytes");
+  CHECK(exosim::formatSize(2.0 * 1024 * 1024 * 1024) == "2 GiB");
 }
 
 TEST_CASE("column names every format can carry", "[output]") {

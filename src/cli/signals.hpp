@@ -1,0 +1,43 @@
+// exosim — SIGINT and SIGTERM from the first instruction (docs/config.md, "Signals").
+//
+// main() installs the handlers before anything else. A signal then ends exosim at once,
+// in any subcommand and at any moment (loading, checking, writing): the handler removes
+// every temporary output file (OutputFile registers them), prints "exosim: interrupted by
+// SIGINT" and exits with 128 + the signal's number. Only while a DeferSignals is alive
+// (exosim run's integration) does the first signal merely set the flag, so that the run
+// stops within a solver step and keeps its rows; a second one ends exosim at once as above.
+// The handler calls only async-signal-safe functions (unlink, write, _exit).
+#pragma once
+
+#include <csignal>
+#include <cstddef>
+#include <string>
+
+namespace exosim {
+
+/// Installs the handlers of SIGINT and SIGTERM (SA_RESTART) and ignores SIGXFSZ, so that
+/// a write beyond `ulimit -f` fails with EFBIG (exit 4) instead of killing exosim.
+void installSignalHandlers();
+
+/// The flag a deferred signal sets: its number, 0 before (SimulationOptions::stop_flag).
+volatile std::sig_atomic_t* signalFlag();
+inline int pendingSignal() { return *signalFlag(); }
+
+/// "SIGINT", "SIGTERM" or "a signal".
+const char* signalName(int sig);
+
+/// While alive, the first SIGINT/SIGTERM only sets signalFlag() (cleared on construction).
+class DeferSignals {
+ public:
+  DeferSignals();
+  ~DeferSignals();
+  DeferSignals(const DeferSignals&) = delete;
+  DeferSignals& operator=(const DeferSignals&) = delete;
+};
+
+/// A temporary file the handler removes before exiting: a slot (or -1 when all slots are
+/// taken or the name is too long: then the file may be left behind on a signal).
+int registerTemporary(const std::string& path);
+void forgetTemporary(int slot);
+
+}  // namespace exosim
