@@ -82,6 +82,19 @@ def cap_memory(limit):
     return pre
 
 
+def interrupt_writing(args, out, old, delay):
+    """Writes `old` to `out`, starts exosim ARGS (which writes `out`), sends SIGINT after
+    `delay` s; returns the process, its stderr and the text of `out` then."""
+    with open(out, "w") as f:
+        f.write(old)
+    p = subprocess.Popen([EXOSIM] + args, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
+    time.sleep(delay)
+    p.send_signal(signal.SIGINT)
+    err = p.communicate(timeout=60)[1].decode()
+    with open(out) as f:
+        return p, err, f.read()
+
+
 os.makedirs(WORK, exist_ok=True)
 for f in os.listdir(WORK):
     os.unlink(os.path.join(WORK, f))
@@ -267,14 +280,8 @@ elif CASE == "sigint_writing":
     old = "precious: true\n"
     new_seen = old_seen = early = 0
     for k in range(12):
-        with open(out, "w") as f:
-            f.write(old)
-        p = subprocess.Popen([EXOSIM, "template", "--links", "1000", "-o", out, "--force"],
-                             stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
-        time.sleep(rng.uniform(0.0, 0.02))
-        p.send_signal(signal.SIGINT)
-        err = p.communicate(timeout=60)[1].decode()
-        text = open(out).read()
+        p, err, text = interrupt_writing(["template", "--links", "1000", "-o", out, "--force"], out, old,
+                                         rng.uniform(0.0, 0.02))
         if p.returncode == -signal.SIGINT and not err and text == old:
             early += 1  # before exosim's first instruction (the system loading it): nothing done
         elif p.returncode == 130:
@@ -293,14 +300,8 @@ elif CASE == "sigint_writing":
     out = os.path.join(WORK, "r.csv")
     cfg = os.path.join(REPO, "tests/cli/run/long.yaml")
     for k in range(8):
-        with open(out, "w") as f:
-            f.write(old)
-        p = subprocess.Popen([EXOSIM, "run", cfg, "-o", out, "--max-output", "none", "-q"],
-                             stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
-        time.sleep(rng.uniform(0.0, 0.3))
-        p.send_signal(signal.SIGINT)
-        err = p.communicate(timeout=60)[1].decode()
-        text = open(out).read()
+        p, err, text = interrupt_writing(["run", cfg, "-o", out, "--max-output", "none", "-q"], out, old,
+                                         rng.uniform(0.0, 0.3))
         if p.returncode == -signal.SIGINT and not err and text == old:
             early += 1
             continue
