@@ -7,8 +7,14 @@
 //                                   difference is the cost of 1000 output samples
 //   sim/three_link/adams            the same with Adams–Moulton (for the BDF/Jacobian choice)
 //   sim/tree12/bdf                  the 12-link tree, 10 s, rtol 1e-8, BDF
-//   rhs/three_link, rhs/tree12      one right-hand side SimulationSystem::rhs (what CVODE
-//                                   calls), at the initial state
+//   sim/three_link/erk5|8, auto     the leg with ARKODE's explicit Runge–Kutta, and method auto
+//   sim/tree12/adams, erk5, erk8    the tree with the other methods
+//   sim/<three_link|tree12>_rigid/<method>, _prescribed0/<method>: every length rigid, or
+//                                   prescribed with delta = 0 (the same motion)
+//   sim/three_link_k<e>/<method>    the leg with k = 10^e N/m (method: auto's threshold)
+//   rhs/three_link, rhs/tree12      one right-hand side SimulationSystem::rhs (what the
+//                                   integrator calls), at the initial state; rhs/tree12_rigid,
+//                                   rhs/tree12_prescribed0 with every length imposed
 //
 // Gravity is (−9.81, 0, 0): hanging links point along −x, i.e. φ ≈ π, ψ ≈ 0, on the equator
 // of the angle chart, far from its poles ψ = ±π/2 (docs/simulation.md §4). x is up, y is
@@ -21,7 +27,9 @@
 
 #include <Eigen/Core>
 
+#include <cmath>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "bench_common.hpp"
@@ -45,12 +53,12 @@ struct Scenario {
 /// COM at 0.43 of the length, rods of m l² / 12, k = 1e5 N/m, c = 20 N s/m (about 2 % of
 /// critical for the thigh's axial mode). Released mid-swing: thigh 17° forward, knee
 /// slightly flexed, foot pointing forward, with some rates in both angles.
-Scenario threeLink() {
+Scenario threeLink(double k = 1e5) {
   Scenario s;
   s.model.setGravity(Eigen::Vector3d(-9.81, 0.0, 0.0));
-  s.model.addLink(exodyn_bench::rod("thigh", exodyn::kBase, 7.0, 0.45, 0.43, 1e5, 20.0));
-  s.model.addLink(exodyn_bench::rod("shank", 0, 3.5, 0.43, 0.43, 1e5, 20.0));
-  s.model.addLink(exodyn_bench::rod("foot", 1, 1.2, 0.25, 0.43, 1e5, 20.0));
+  s.model.addLink(exodyn_bench::rod("thigh", exodyn::kBase, 7.0, 0.45, 0.43, k, 20.0));
+  s.model.addLink(exodyn_bench::rod("shank", 0, 3.5, 0.43, 0.43, k, 20.0));
+  s.model.addLink(exodyn_bench::rod("foot", 1, 1.2, 0.25, 0.43, k, 20.0));
   s.inputs.assign(3, LinkInputs{});
   s.q0.resize(9);
   s.qd0.resize(9);
@@ -99,11 +107,18 @@ Scenario tree12() {
   return s;
 }
 
-SimulationOptions tenSeconds(SimulationOptions::Method method, double dt_out) {
+/// The scenario with every length imposed (rigid, or prescribed with delta = 0).
+Scenario imposed(Scenario s, exodyn::LengthMode mode) {
+  for (LinkInputs& in : s.inputs) in.length_mode = mode;
+  return s;
+}
+
+SimulationOptions tenSeconds(SimulationOptions::Method method, double dt_out, int order = 5) {
   SimulationOptions o;
   o.t_end = 10.0;
   o.rtol = 1e-8;
   o.method = method;
+  o.order = order;
   o.dt_out = dt_out;
   return o;
 }
@@ -167,9 +182,51 @@ void registerAll() {
   benchmark::RegisterBenchmark("sim/three_link/adams", [](benchmark::State& st) {
     runSimulation(st, leg, tenSeconds(M::Adams, 0.01));
   })->Unit(benchmark::kMillisecond);
+  for (int order : {5, 8})
+    benchmark::RegisterBenchmark(("sim/three_link/erk" + std::to_string(order)).c_str(), [order](benchmark::State& st) {
+      runSimulation(st, leg, tenSeconds(M::ERK, 0.01, order));
+    })->Unit(benchmark::kMillisecond);
+  benchmark::RegisterBenchmark("sim/three_link/auto", [](benchmark::State& st) {
+    runSimulation(st, leg, tenSeconds(M::Auto, 0.01));
+  })->Unit(benchmark::kMillisecond);
   benchmark::RegisterBenchmark("sim/tree12/bdf", [](benchmark::State& st) {
     runSimulation(st, tree, tenSeconds(M::BDF, 0.01));
   })->Unit(benchmark::kMillisecond);
+  benchmark::RegisterBenchmark("sim/tree12/adams", [](benchmark::State& st) {
+    runSimulation(st, tree, tenSeconds(M::Adams, 0.01));
+  })->Unit(benchmark::kMillisecond);
+  for (int order : {5, 8})
+    benchmark::RegisterBenchmark(("sim/tree12/erk" + std::to_string(order)).c_str(), [order](benchmark::State& st) {
+      runSimulation(st, tree, tenSeconds(M::ERK, 0.01, order));
+    })->Unit(benchmark::kMillisecond);
+  // Rigid links (length: {mode: rigid}) against prescribed delta = 0, every length imposed.
+  static const Scenario legR = imposed(leg, exodyn::LengthMode::Rigid), legP = imposed(leg, exodyn::LengthMode::Prescribed);
+  static const Scenario treeR = imposed(tree, exodyn::LengthMode::Rigid), treeP = imposed(tree, exodyn::LengthMode::Prescribed);
+  const std::pair<const char*, const Scenario*> imposed_cases[] = {
+      {"three_link_rigid", &legR}, {"three_link_prescribed0", &legP}, {"tree12_rigid", &treeR}, {"tree12_prescribed0", &treeP}};
+  for (const auto& c : imposed_cases)
+    for (auto m : {M::BDF, M::Adams, M::ERK}) {
+      const Scenario* p = c.second;
+      benchmark::RegisterBenchmark(("sim/" + std::string(c.first) + "/" + exodyn::sim::integrationMethodName(m)).c_str(),
+                                   [p, m](benchmark::State& st) { runSimulation(st, *p, tenSeconds(m, 0.01)); })
+          ->Unit(benchmark::kMillisecond);
+    }
+  benchmark::RegisterBenchmark("rhs/tree12_rigid", [](benchmark::State& st) { runRhs(st, treeR); })
+      ->Unit(benchmark::kMicrosecond);
+  benchmark::RegisterBenchmark("rhs/tree12_prescribed0", [](benchmark::State& st) { runRhs(st, treeP); })
+      ->Unit(benchmark::kMicrosecond);
+  // method: auto's threshold (docs/simulation.md §5.2): the leg with softer and stiffer
+  // springs under each method.
+  static const Scenario legs[] = {threeLink(1e2), threeLink(1e3), threeLink(1e4), threeLink(1e6)};
+  for (const Scenario& sc : legs) {
+    const std::string k = "k" + std::to_string(static_cast<int>(std::log10(sc.model.link(0).stiffness)));
+    for (auto m : {M::BDF, M::Adams, M::ERK}) {
+      const Scenario* p = &sc;
+      benchmark::RegisterBenchmark(("sim/three_link_" + k + "/" + exodyn::sim::integrationMethodName(m)).c_str(),
+                                   [p, m](benchmark::State& st) { runSimulation(st, *p, tenSeconds(m, 0.01)); })
+          ->Unit(benchmark::kMillisecond);
+    }
+  }
   benchmark::RegisterBenchmark("rhs/three_link", [](benchmark::State& st) { runRhs(st, leg); })
       ->Unit(benchmark::kMicrosecond);
   benchmark::RegisterBenchmark("rhs/tree12", [](benchmark::State& st) { runRhs(st, tree); })

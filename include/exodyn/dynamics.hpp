@@ -115,6 +115,32 @@ const typename DataTpl<Scalar, N>::VectorQ& forwardDynamics(
   return data.qdd;
 }
 
+namespace detail {
+/// O4: the right-hand side of K a = J⁻ᵀ (Q − C2 − G1 − S1 − S2) + P α into data.fd_rhs, at
+/// the frames and α in data (computeFrames, computeAlpha).
+template <typename Scalar, int N, typename TangentVector, typename ForceVector>
+void rodForces(const ModelTpl<Scalar, N>& model, DataTpl<Scalar, N>& data,
+               const Eigen::MatrixBase<TangentVector>& qd, const Eigen::MatrixBase<ForceVector>& Q) {
+  for (int i = 0; i < model.nlinks(); ++i) {
+    const auto& L = model.link(i);
+    const Scalar &c = data.cos_psi[i], &s = data.sin_psi[i], &l = data.length[i];
+    const int f = model.idxPhi(i), p = model.idxPsi(i), r = model.idxLength(i);
+    // O4: the generalized forces less the terms that are not in K a: the rotary velocity
+    // terms (C2), gravity (G1), spring and damper (S1, S2).
+    const rules::AngleTerms<Scalar> c2 = rules::rotaryVelocityTerms(L.inertia, c, s, Scalar(qd[f]), Scalar(qd[p]));
+    const rules::LinkTerms<Scalar> g1 = detail::gravityOfLink(model, data, i);
+    const Scalar bf = Q[f] - c2.phi - g1.phi;
+    const Scalar bp = Q[p] - c2.psi - g1.psi;
+    const Scalar br = Q[r] - g1.length - rules::springForce(L.stiffness, l, L.rest_length) -
+                      rules::damperForce(L.damping, Scalar(qd[r]));
+    const auto& a = data.alpha.col(i);
+    const auto& u = data.u.col(i);
+    data.fd_rhs.col(i) = rodJacobianInverseTransposeTimes(data, i, bf, bp, br) +       // J4
+                         detail::rotaryRodCoefficient(model, data, i) * (a - u * u.dot(a));  // + P_i α_i (O1)
+  }
+}
+}  // namespace detail
+
 /// q̈ = M(q)⁻¹ (Q − h(q, q̇)) into data.qdd in O(n), exact, without forming M — the fast path
 /// (docs/model.md §8.2). With the rod accelerations a_i = J_i q̈_i + α_i, Lagrange's equations
 /// read (rule O4) K a = J⁻ᵀ (Q − C2 − G1 − S1 − S2) + P α, solved with the O(n) factor of
@@ -135,27 +161,12 @@ const typename DataTpl<Scalar, N>::VectorQ& forwardDynamicsRecursive(
     return data.qdd;
   }
   computeAlpha(model, data, qd);
-  for (int i = 0; i < model.nlinks(); ++i) {
-    const auto& L = model.link(i);
-    const Scalar &c = data.cos_psi[i], &s = data.sin_psi[i], &l = data.length[i];
-    const int f = model.idxPhi(i), p = model.idxPsi(i), r = model.idxLength(i);
-    // O4: the generalized forces less the terms that are not in K a: the rotary velocity
-    // terms (C2), gravity (G1), spring and damper (S1, S2).
-    const rules::AngleTerms<Scalar> c2 = rules::rotaryVelocityTerms(L.inertia, c, s, Scalar(qd[f]), Scalar(qd[p]));
-    const rules::LinkTerms<Scalar> g1 = detail::gravityOfLink(model, data, i);
-    const Scalar bf = Q[f] - c2.phi - g1.phi;
-    const Scalar bp = Q[p] - c2.psi - g1.psi;
-    const Scalar br = Q[r] - g1.length - rules::springForce(L.stiffness, l, L.rest_length) -
-                      rules::damperForce(L.damping, Scalar(qd[r]));
-    const auto& a = data.alpha.col(i);
-    const auto& u = data.u.col(i);
-    data.fd_rhs.col(i) = rodJacobianInverseTransposeTimes(data, i, bf, bp, br) +       // J4
-                         detail::rotaryRodCoefficient(model, data, i) * (a - u * u.dot(a));  // + P_i α_i (O1)
-  }
+  detail::rodForces(model, data, qd, Q);  // O4
   detail::solveRodSystem(model, data);  // O3
   for (int i = 0; i < model.nlinks(); ++i)
     rodJacobianInverseTimes(model, data, i, data.fd_sol.col(i) - data.alpha.col(i), data.qdd);  // O5, J3
   return data.qdd;
 }
+
 
 }  // namespace exodyn

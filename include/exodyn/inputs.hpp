@@ -252,7 +252,12 @@ struct Torque {
 enum class LengthMode {
   Elastic,     ///< l is a degree of freedom with the link's spring and damper, plus `axial_force`
   Prescribed,  ///< Δl(t) = `delta_length`(t) is imposed; spring and damper are not used
+  Rigid,       ///< l = l0: no length coordinate, no spring or damper (as Prescribed with Δl = 0, faster)
 };
+
+/// Whether a link's length is imposed (prescribed or rigid): not a degree of freedom, its
+/// spring and damper unused, an actuator force F_i imposing it (docs/simulation.md §2.1).
+inline bool lengthImposed(LengthMode m) { return m != LengthMode::Elastic; }
 
 /// Everything applied to one link during a simulation.
 struct LinkInputs {
@@ -267,10 +272,11 @@ struct LinkInputs {
   Torque joint_motor[2];
 };
 
-/// Per link, whether its length is prescribed (withoutPrescribedSprings' flags).
+/// Per link, whether its length is imposed, prescribed or rigid (withoutPrescribedSprings'
+/// flags).
 inline std::vector<bool> prescribedFlags(const std::vector<LinkInputs>& inputs) {
   std::vector<bool> p;
-  for (const LinkInputs& in : inputs) p.push_back(in.length_mode == LengthMode::Prescribed);
+  for (const LinkInputs& in : inputs) p.push_back(lengthImposed(in.length_mode));
   return p;
 }
 

@@ -78,24 +78,20 @@ void solveRodSystem(const ModelTpl<Scalar, N>& model, DataTpl<Scalar, N>& data) 
   }
 }
 
-}  // namespace detail
-
-/// Factors M(q) = Bᵀ K B in O(n) at the frames in data (computeFrames first): in distal-point
-/// velocities K becomes the tree-structured K' (rule O1, docs/model.md §8.2), whose 3×3 pivots
-/// are inverted leaves to root without fill-in (rule O2). Keeps D_i⁻¹ in data.fd_pivot_inv and
-/// the couplings C_i in data.fd_coupling. Sets and returns data.mass_factor_info:
-/// NumericalIssue if a pivot is not positive definite (cos ψ_i = 0, l_i = 0, or a singular model).
+/// O1: the tree-structured K' in distal-point velocities at the frames in data: its 3×3
+/// diagonal blocks D_i (before elimination) into data.fd_pivot_inv, its couplings C_i to the
+/// parent into data.fd_coupling. factorMass eliminates it; the simulator's solver with rigid
+/// and prescribed lengths does too (sim/constrained.hpp).
 template <typename Scalar, int N>
-Eigen::ComputationInfo factorMass(const ModelTpl<Scalar, N>& model, DataTpl<Scalar, N>& data) {
+void assembleRodSystem(const ModelTpl<Scalar, N>& model, DataTpl<Scalar, N>& data) {
   using Matrix3 = Eigen::Matrix<Scalar, 3, 3>;
-  detail::checkData(model, data);
   const int n = model.nlinks();
   for (int i = 0; i < n; ++i) data.fd_pivot_inv.template block<3, 3>(0, 3 * i).setZero();
   // O1: link i's kinetic energy ½ m |(1 − n) ḋ_p + n ḋ_i|² + ½ ṙᵀ P ṙ adds m n² I + P to
   // (i, i), m (1 − n)² I + P to (p, p) and C_i = m n (1 − n) I − P to (i, p).
   for (int i = 0; i < n; ++i) {
     const auto& L = model.link(i);
-    const Matrix3 P = detail::rotaryRodCoefficient(model, data, i) *
+    const Matrix3 P = rotaryRodCoefficient(model, data, i) *
                       (Matrix3::Identity() - data.u.col(i) * data.u.col(i).transpose());  // O1, P_i
     const Scalar nn = L.com_ratio, mm = L.mass, rest = Scalar(1) - nn;
     data.fd_pivot_inv.template block<3, 3>(0, 3 * i) += P;
@@ -108,6 +104,21 @@ Eigen::ComputationInfo factorMass(const ModelTpl<Scalar, N>& model, DataTpl<Scal
       data.fd_coupling.template block<3, 3>(0, 3 * i).diagonal().array() += mm * nn * rest;
     }
   }
+}
+
+}  // namespace detail
+
+/// Factors M(q) = Bᵀ K B in O(n) at the frames in data (computeFrames first): in distal-point
+/// velocities K becomes the tree-structured K' (rule O1, docs/model.md §8.2), whose 3×3 pivots
+/// are inverted leaves to root without fill-in (rule O2). Keeps D_i⁻¹ in data.fd_pivot_inv and
+/// the couplings C_i in data.fd_coupling. Sets and returns data.mass_factor_info:
+/// NumericalIssue if a pivot is not positive definite (cos ψ_i = 0, l_i = 0, or a singular model).
+template <typename Scalar, int N>
+Eigen::ComputationInfo factorMass(const ModelTpl<Scalar, N>& model, DataTpl<Scalar, N>& data) {
+  using Matrix3 = Eigen::Matrix<Scalar, 3, 3>;
+  detail::checkData(model, data);
+  const int n = model.nlinks();
+  detail::assembleRodSystem(model, data);  // O1
   // O2: leaves to root, D_p −= C_i D_i⁻¹ C_i (C_i symmetric); keep D_i⁻¹.
   data.mass_factor_info = Eigen::Success;
   for (int i = n - 1; i >= 0; --i) {

@@ -173,7 +173,7 @@ bool buildViewerData(const Config& config, const RunTable& table, const ViewerOp
   for (int i = 0; i < n; ++i) {
     const exodyn::Link& L = config.model.link(i);
     const bool prescribed = i < static_cast<int>(config.inputs.size()) &&
-                            config.inputs[i].length_mode == exodyn::LengthMode::Prescribed;
+                            exodyn::lengthImposed(config.inputs[i].length_mode);  // or rigid
     j += std::string(i ? "," : "") + "{\"name\":" + JsonWriter::string(config.names[i]) +
          ",\"parent\":" + std::to_string(L.parent == exodyn::kBase ? -1 : L.parent) +
          ",\"com_ratio\":" + shortestDecimal(L.com_ratio) + ",\"rest_length\":" + shortestDecimal(L.rest_length) +

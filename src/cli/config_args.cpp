@@ -130,7 +130,7 @@ std::string effectiveConfigYaml(const Config& cfg) {
     const exodyn::Link& l = m.link(i);
     const exodyn::LinkInputs& in = cfg.inputs[static_cast<std::size_t>(i)];
     const KeyPath lp = Config::linkPath(i);
-    const bool prescribed = in.length_mode == exodyn::LengthMode::Prescribed;
+    const bool prescribed = exodyn::lengthImposed(in.length_mode);  // or rigid
     y += "  - name: " + str(cfg.names[static_cast<std::size_t>(i)]) + "\n";
     y += "    parent: " + (l.parent == exodyn::kBase ? std::string("base")
                                                       : str(cfg.names[static_cast<std::size_t>(l.parent)])) + "\n";
@@ -140,7 +140,9 @@ std::string effectiveConfigYaml(const Config& cfg) {
     y += "    rest_length: " + num(l.rest_length) + "\n";
     y += "    stiffness: " + num(l.stiffness) + "\n";
     y += "    damping: " + num(l.damping) + "\n";
-    if (prescribed)
+    if (in.length_mode == exodyn::LengthMode::Rigid)
+      y += "    length: {mode: rigid}\n";
+    else if (prescribed)
       y += "    length: {mode: prescribed, delta: " +
            signalYaml(cfg, in.delta_length, lp.key("length").key("delta")) + "}\n";
     else
@@ -171,7 +173,8 @@ std::string effectiveConfigYaml(const Config& cfg) {
   y += "simulation:\n";
   if (cfg.has_t_end) y += "  t_end: " + num(sim.t_end) + "\n";
   y += "  dt_out: " + num(sim.dt_out) + "\n";
-  y += std::string("  method: ") + (sim.method == exodyn::sim::SimulationOptions::Method::Adams ? "adams" : "bdf") + "\n";
+  y += std::string("  method: ") + exodyn::sim::integrationMethodName(sim.method) + "\n";
+  if (sim.order != exodyn::sim::SimulationOptions().order) y += "  order: " + std::to_string(sim.order) + "\n";
   y += "  rtol: " + num(sim.rtol) + "\n";
   if (sim.atol_vector.empty()) {
     y += "  atol: " + num(sim.atol) + "\n";

@@ -28,7 +28,7 @@ const KeyTable& linkKeys() {
       {"rest_length", Need::Required, "[m]", "the unstretched length"},
       {"stiffness", Need::Optional, "[N/m]", "the axial stiffness"},
       {"damping", Need::Optional, "[N s/m]", "the axial viscous damping"},
-      {"length", Need::Optional, "", "how the length evolves: mode elastic or prescribed"},
+      {"length", Need::Optional, "", "how the length evolves: mode elastic, prescribed or rigid"},
       {"joint", Need::Optional, "", "the joint to the parent: its axes and motors"},
       {"initial", Need::Optional, "", "the initial state"},
       {"force", Need::Optional, "", "the generalized forces"},
@@ -89,7 +89,7 @@ const KeyTable& externalForceKeys() {
 
 const KeyTable& lengthKeys() {
   static const KeyTable t = {
-      {"mode", Need::Optional, "", "elastic (the default) or prescribed"},
+      {"mode", Need::Optional, "", "elastic (the default), prescribed or rigid"},
       {"delta", Need::Optional, "[m]", "the imposed length change delta(t) = l(t) - rest_length"},
   };
   return t;
@@ -137,7 +137,8 @@ const KeyTable& simulationKeys() {
   static const KeyTable t = {
       {"t_end", Need::Optional, "[s]", "the end time (required by exosim run)"},
       {"dt_out", Need::Optional, "[s]", "the output sample period"},
-      {"method", Need::Optional, "", "bdf or adams"},
+      {"method", Need::Optional, "", "bdf, adams, erk or auto"},
+      {"order", Need::Optional, "", "the order of method erk: 5 or 8"},
       {"rtol", Need::Optional, "", "the relative tolerance"},
       {"atol", Need::Optional, "", "the absolute tolerance: a number or one per state component"},
       {"max_step", Need::Optional, "[s]", "the largest step (0: no limit)"},

@@ -240,7 +240,8 @@ class Loader {
                 link.valueMark("initial"));
     if (!m.ok()) return;
     readJointAngleInit(ctx_, m, degrees(), s.joint.kind == exodyn::JointKind::Hinge, &s.angles);
-    const bool prescribed = s.inputs.length_mode == exodyn::LengthMode::Prescribed;
+    const bool prescribed = exodyn::lengthImposed(s.inputs.length_mode);
+    const bool rigid = s.inputs.length_mode == exodyn::LengthMode::Rigid;
     for (int j = 0; j < kStateSize; ++j) {
       const std::string key = kStateKeys[j];
       if (!m.has(key)) continue;
@@ -250,7 +251,8 @@ class Loader {
       }
       if (prescribed && (j == kLength || j == kLengthRate)) {
         ctx_.diag.error(m.keyMark(key), m.path(key),
-                        j == kLength
+                        rigid ? std::string("the length of a rigid link is rest_length at all times: remove initial.") + key
+                        : j == kLength
                             ? "the length of a prescribed link is imposed, rest_length + delta(t): "
                               "its initial length is rest_length + delta(0); remove initial.length"
                             : "the length of a prescribed link is imposed, rest_length + delta(t): "
@@ -285,9 +287,11 @@ class Loader {
         s.torque_declared[1] = !v->isZero();
       }
     if (m.has("axial")) {
-      if (s.inputs.length_mode == exodyn::LengthMode::Prescribed) {
+      if (exodyn::lengthImposed(s.inputs.length_mode)) {
         ctx_.diag.error(m.keyMark("axial"), m.path("axial"),
-                        "the length of a prescribed link is imposed: its axial force is an "
+                        std::string("the length of a ") +
+                        (s.inputs.length_mode == exodyn::LengthMode::Rigid ? "rigid" : "prescribed") +
+                        " link is imposed: its axial force is an "
                         "output, " + exodyn::lengthForceName(static_cast<int>(links_.size())) +
                             " (remove force.axial, or make the link elastic)");
       } else if (auto v = signals_.read(m.value("axial"), m.path("axial"), m.valueMark("axial"), kAxialUse)) {
@@ -297,7 +301,7 @@ class Loader {
     }
   }
 
-  /// `length: {mode: elastic|prescribed, delta: SIGNAL}`.
+  /// `length: {mode: elastic|prescribed|rigid, delta: SIGNAL}`.
   void readLength(const MapReader& link, StagedLink& s) {
     const YAML::Node& node = link.value("length");
     if (isPlainScalar(node)) {
@@ -319,15 +323,21 @@ class Loader {
     }
     if (m.has("mode")) {
       const auto mode = readChoice(ctx_, m.value("mode"), m.path("mode"), m.valueMark("mode"),
-                                   {"elastic", "prescribed"});
+                                   {"elastic", "prescribed", "rigid"});
       if (!mode) {
         s.mode_uncertain = true;
         return;
       }
-      s.inputs.length_mode =
-          *mode == "prescribed" ? exodyn::LengthMode::Prescribed : exodyn::LengthMode::Elastic;
+      s.inputs.length_mode = *mode == "prescribed" ? exodyn::LengthMode::Prescribed
+                             : *mode == "rigid"    ? exodyn::LengthMode::Rigid
+                                                   : exodyn::LengthMode::Elastic;
     }
     const bool prescribed = s.inputs.length_mode == exodyn::LengthMode::Prescribed;
+    if (m.has("delta") && s.inputs.length_mode == exodyn::LengthMode::Rigid) {
+      ctx_.diag.error(m.keyMark("delta"), m.path("delta"),
+                      "a rigid link keeps l = rest_length: delta(t) needs 'mode: prescribed'");
+      return;
+    }
     if (m.has("delta") && !prescribed) {
       ctx_.diag.error(m.keyMark("delta"), m.path("delta"),
                       "delta imposes the length, which needs 'mode: prescribed'; the length of "
@@ -436,7 +446,7 @@ class Loader {
       const StagedLink& s = links_[static_cast<std::size_t>(i)];
       if (s.torque_declared[0]) cfg_.actuators.push_back({A::Kind::TorquePhi, i, 0});
       if (s.torque_declared[1]) cfg_.actuators.push_back({A::Kind::TorquePsi, i, 0});
-      if (s.inputs.length_mode == exodyn::LengthMode::Prescribed)
+      if (exodyn::lengthImposed(s.inputs.length_mode))  // rigid: a prescribed delta = 0
         cfg_.actuators.push_back({A::Kind::PrescribedLength, i, 0});
       else if (s.axial_declared)
         cfg_.actuators.push_back({A::Kind::AxialForce, i, 0});
@@ -456,7 +466,7 @@ class Loader {
       cfg_.qd[m.idxPhi(i)] = s.state[kPhiRate];
       cfg_.qd[m.idxPsi(i)] = s.state[kPsiRate];
       cfg_.qd[m.idxLength(i)] = s.state[kLengthRate];
-      if (s.inputs.length_mode == exodyn::LengthMode::Prescribed) {
+      if (exodyn::lengthImposed(s.inputs.length_mode)) {  // rigid: delta = 0
         double dl = 0, dld = 0, dldd = 0;
         s.inputs.delta_length.eval(0.0, dl, dld, dldd);
         cfg_.q[m.idxLength(i)] = s.link.rest_length + dl;

@@ -116,7 +116,8 @@ EquationsSystem systemFromConfig(const Config& config, const std::string& origin
   const exodyn::Model& m = config.model;
   for (int i = 0; i < m.nlinks(); ++i) {
     const exodyn::Link& L = m.link(i);
-    const bool prescribed = config.inputs[static_cast<std::size_t>(i)].length_mode == exodyn::LengthMode::Prescribed;
+    // A rigid link is a prescribed one with delta = 0.
+    const bool prescribed = exodyn::lengthImposed(config.inputs[static_cast<std::size_t>(i)].length_mode);
     s.parents.push_back(m.parent(i));
     s.spring.push_back(L.stiffness != 0.0 && !prescribed);
     s.damper.push_back(L.damping != 0.0 && !prescribed);

@@ -124,7 +124,7 @@ bool prepareMotion(const Config& cfg, const MotionTable& table, const InverseSet
   bool any_file_len = false, all_rates = rates_given;
   for (int i = 0; i < n; ++i) {
     const exodyn::LinkInputs& in = cfg.inputs[static_cast<std::size_t>(i)];
-    if (in.length_mode == exodyn::LengthMode::Prescribed) {
+    if (exodyn::lengthImposed(in.length_mode)) {  // rigid: delta = 0
       for (Eigen::Index s = 0; s < ns; ++s) {
         double dl = 0, dld = 0, dldd = 0;
         in.delta_length.eval(table.t[static_cast<std::size_t>(s)], dl, dld, dldd);

@@ -101,6 +101,8 @@ std::string summaryJson(const exodyn::sim::SimulationResult& r, long rows) {
       .add("rows", std::to_string(rows))
       .add("stats", stats_json)
       .add("wall_time", jsonNumberOrNull(r.wall_time))
+      .add("cpu_time", jsonNumberOrNull(r.cpu_time))
+      .add("method", JsonWriter::string(exodyn::sim::integrationMethodName(st.method)))
       .add("work_in", jsonNumberOrNull(r.work_in))
       .add("dissipated", jsonNumberOrNull(r.dissipated))
       .add("max_energy_residual", jsonNumberOrNull(r.max_energy_residual))

@@ -89,8 +89,19 @@ void readSimulationBlock(ReadContext& ctx, const MapReader& root, Config& cfg, A
   }
   if (m.has("method")) {
     const auto c = readChoice(ctx, m.value("method"), m.path("method"), m.valueMark("method"),
-                              {"bdf", "adams"});
-    if (c) sim.method = *c == "adams" ? Method::Adams : Method::BDF;
+                              {"bdf", "adams", "erk", "auto"});
+    if (c)
+      sim.method = *c == "adams" ? Method::Adams : *c == "erk" ? Method::ERK : *c == "auto" ? Method::Auto : Method::BDF;
+  }
+  if (m.has("order")) {
+    const auto v = readFiniteNumber(ctx, m, "order", "");
+    if (v) {
+      if (*v != std::floor(*v) || std::abs(*v) > 100 || !exodyn::sim::erkOrderValid(static_cast<int>(*v)))
+        ctx.diag.error(m.valueMark("order"), m.path("order"),
+                       "must be 5 or 8 (the orders of method erk), found " + m.value("order").Scalar());
+      else
+        sim.order = static_cast<int>(*v);
+    }
   }
   if (m.has("max_steps")) {
     const auto v = readFiniteNumber(ctx, m, "max_steps", "");

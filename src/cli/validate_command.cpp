@@ -57,8 +57,14 @@ std::string g6(double v) {
   return buf;
 }
 
+/// "elastic", "prescribed" or "rigid".
+const char* lengthModeName(const Config& c, int i) {
+  const exodyn::LengthMode m = c.inputs[static_cast<std::size_t>(i)].length_mode;
+  return m == exodyn::LengthMode::Rigid ? "rigid" : m == exodyn::LengthMode::Prescribed ? "prescribed" : "elastic";
+}
+
 bool prescribed(const Config& c, int i) {
-  return c.inputs[static_cast<std::size_t>(i)].length_mode == exodyn::LengthMode::Prescribed;
+  return exodyn::lengthImposed(c.inputs[static_cast<std::size_t>(i)].length_mode);  // or rigid
 }
 
 std::string parentName(const Config& c, int i) {
@@ -182,7 +188,7 @@ std::string text(const Summary& s) {
     rows.push_back({std::to_string(i + 1), cfg.names[static_cast<std::size_t>(i)], parentName(cfg, i),
                     shortestDecimal(l.mass), shortestDecimal(l.com_ratio), shortestDecimal(l.inertia),
                     shortestDecimal(l.rest_length), shortestDecimal(l.stiffness),
-                    shortestDecimal(l.damping), prescribed(cfg, i) ? "prescribed" : "elastic"});
+                    shortestDecimal(l.damping), lengthModeName(cfg, i)});
   }
   out += table(rows, "  ");
   out += "total mass: " + shortestDecimal(s.total_mass) + " kg\n";
@@ -242,7 +248,12 @@ std::string text(const Summary& s) {
   if (!cfg.simulation_given) out += "no block (exosim run needs simulation.t_end); defaults: ";
   if (cfg.has_t_end) out += "t_end " + shortestDecimal(sim.t_end) + " s, ";
   out += "dt_out " + shortestDecimal(sim.dt_out) + " s, " +
-         (sim.method == exodyn::sim::SimulationOptions::Method::Adams ? "adams" : "bdf") + ", rtol " +
+         exodyn::sim::integrationMethodName(sim.method) +
+         (sim.method == exodyn::sim::SimulationOptions::Method::BDF ||
+                  sim.method == exodyn::sim::SimulationOptions::Method::Adams
+              ? std::string()
+              : " order " + std::to_string(sim.order)) +
+         ", rtol " +
          shortestDecimal(sim.rtol) + ", max_step " +
          (sim.max_step > 0 ? shortestDecimal(sim.max_step) + " s" : std::string("0 (no limit)")) + "\n";
   if (s.fastest >= 0) {
@@ -273,7 +284,7 @@ std::string json(const Summary& s) {
              ", \"rest_length\": " + JsonWriter::number(l.rest_length) +
              ", \"stiffness\": " + JsonWriter::number(l.stiffness) +
              ", \"damping\": " + JsonWriter::number(l.damping) +
-             ", \"length\": " + JsonWriter::string(prescribed(cfg, i) ? "prescribed" : "elastic") + "}";
+             ", \"length\": " + JsonWriter::string(lengthModeName(cfg, i)) + "}";
   }
   links += n ? "\n  ]" : "]";
   std::vector<std::string> free_coords, prescribed_coords;

@@ -193,7 +193,7 @@ def main():
 
     with open(summ) as f:
         s = json.load(f)
-    members = ["status", "flag_name", "message", "t_final", "rows", "stats", "wall_time", "work_in",
+    members = ["status", "flag_name", "message", "t_final", "rows", "stats", "wall_time", "cpu_time", "method", "work_in",
                "dissipated", "max_energy_residual", "actuators"]
     if list(s.keys()) != members:
         fail("summary members %s, expected %s" % (list(s.keys()), members))

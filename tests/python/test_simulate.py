@@ -17,6 +17,7 @@ ONE_LINK = SOURCE_DIR / "examples" / "one_link.yaml"
 def without_wall_time(summary: dict) -> dict:
     s = dict(summary)
     s.pop("wall_time")
+    s.pop("cpu_time", None)  # a clock, like wall_time
     return s
 
 

@@ -41,10 +41,19 @@ TEST_CASE("trajectories: reference cases cover springs, forcing and prescribed l
     CHECK(std::find(names.begin(), names.end(), required) != names.end());
 }
 
-TEST_CASE("trajectories: CVODE matches DOP853 references to 1e-7 at every sample",
+TEST_CASE("trajectories: every method matches DOP853 references to 1e-7 at every sample",
           "[simulation][trajectories]") {
-  for (const auto& name : exotest::caseNames(kDir)) {
-    DYNAMIC_SECTION(name) {
+  using Method = exodyn::sim::SimulationOptions::Method;
+  struct Run {
+    Method method;
+    int order;
+    const char* label;
+  };
+  const Run runs[] = {{Method::BDF, 5, "bdf"}, {Method::Adams, 5, "adams"}, {Method::ERK, 5, "erk5"},
+                      {Method::ERK, 8, "erk8"}, {Method::Auto, 5, "auto"}};
+  for (const auto& name : exotest::caseNames(kDir))
+  for (const Run& run : runs) {
+    DYNAMIC_SECTION(name << " " << run.label) {
       const YAML::Node c = YAML::LoadFile(kDir + name);
       exodyn::Model model;
       std::vector<exodyn::LinkInputs> inputs;
@@ -72,6 +81,8 @@ TEST_CASE("trajectories: CVODE matches DOP853 references to 1e-7 at every sample
       o.dt_out = c["dt_out"].as<double>();
       o.rtol = 1e-12;
       o.atol = 1e-13;
+      o.method = run.method;
+      o.order = run.order;
       exodyn::sim::Simulator sim(model, inputs, o);
       const auto S = c["samples"];
       const auto n_samples = S["t"].size();
@@ -102,13 +113,15 @@ TEST_CASE("trajectories: CVODE matches DOP853 references to 1e-7 at every sample
       });
       REQUIRE(r.ok());
       CHECK(k == n_samples);
-      INFO(name << ": max |dq| " << worst_q << ", max |dqd| (rel) " << worst_qd << ", max |dF| (rel) "
+      INFO(name << " " << run.label << ": max |dq| " << worst_q << ", max |dqd| (rel) " << worst_qd << ", max |dF| (rel) "
                 << worst_F << ", max |dE| (rel) " << worst_E << ", steps " << r.stats.steps);
       CHECK(worst_q <= 1e-7);
       CHECK(worst_qd <= 1e-7);
       CHECK(worst_F <= 1e-7);
       CHECK(worst_E <= 1e-7);
-      WARN(name << ": max |dq| " << worst_q << ", |dqd| " << worst_qd << ", |dF| " << worst_F);
+      WARN(name << " " << run.label << " (ran " << exodyn::sim::integrationMethodName(r.stats.method)
+                << "): max |dq| " << worst_q << ", |dqd| " << worst_qd << ", |dF| " << worst_F
+                << ", steps " << r.stats.steps << ", rhs " << r.stats.rhs_evals);
     }
   }
 }

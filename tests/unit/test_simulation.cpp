@@ -724,3 +724,184 @@ TEST_CASE("PD joint motors hold a z-up leg at its reference joint angles", "[sim
     }
   }
 }
+
+TEST_CASE("method erk: a pole crossing stops the run at the margin, as with CVODE", "[simulation][errors][erk]") {
+  exodyn::Model m;
+  m.addLink(exotest::makeLink("leg", exodyn::kBase, 5.0, 0.1, 0.5, 0.8, 1e4));
+  Eigen::VectorXd q(3), qd = Eigen::VectorXd::Zero(3);
+  q << 0.3, -1.2, 0.8;  // falls towards ψ = −π/2
+  double t_cvode = 0;
+  for (auto method : {SimulationOptions::Method::BDF, SimulationOptions::Method::ERK}) {
+    SimulationOptions o;
+    o.t_end = 5.0;
+    o.method = method;
+    exodyn::sim::Simulator sim(m, std::vector<exodyn::LinkInputs>(1), o);
+    double last_t = -1, last_cos = 0;
+    const auto r = sim.run(q, qd, [&](const exodyn::sim::SimulationSample& x) {
+      last_t = x.t;
+      last_cos = std::abs(std::cos(x.system.q()[1]));
+      return true;
+    });
+    CHECK(r.status == SimulationStatus::Singular);
+    CHECK_THAT(r.message, Catch::Contains("link 1 'leg'") && Catch::Contains("cos psi"));
+    CHECK(last_t == Approx(r.t_final));
+    CHECK(last_cos == Approx(o.cos_psi_margin).epsilon(1e-6));  // stopped at the margin itself
+    if (method == SimulationOptions::Method::BDF) t_cvode = r.t_final;
+    else CHECK(r.t_final == Approx(t_cvode).epsilon(1e-6));
+  }
+}
+
+namespace {
+/// One link (k as given) from (φ, ψ, l) = (0.3, −0.2, 0.8) at rest, run with `o`.
+exodyn::sim::SimulationResult runOneLink(double k, const SimulationOptions& o) {
+  exodyn::Model m;
+  m.addLink(exotest::makeLink("leg", exodyn::kBase, 5.0, 0.1, 0.5, 0.8, k));
+  exodyn::sim::Simulator sim(m, std::vector<exodyn::LinkInputs>(1), o);
+  Eigen::VectorXd q(3), qd = Eigen::VectorXd::Zero(3);
+  q << 0.3, -0.2, 0.8;
+  return sim.run(q, qd, nullptr);
+}
+}  // namespace
+
+TEST_CASE("method erk: order must be 5 or 8", "[simulation][errors][erk]") {
+  SimulationOptions o;
+  o.method = SimulationOptions::Method::ERK;
+  o.order = 6;
+  const auto r = runOneLink(1e4, o);
+  CHECK(r.flag_name == "BAD_INPUT");
+  CHECK(r.message == "order must be 5 or 8, found 6");
+}
+
+TEST_CASE("method auto: BDF for a stiff axial spring, Adams without one or at tight rtol", "[simulation][erk]") {
+  for (double k : {0.0, 1e2, 1e7}) {
+    SimulationOptions o;
+    o.method = SimulationOptions::Method::Auto;
+    o.t_end = 0.1;
+    const auto r = runOneLink(k, o);
+    REQUIRE(r.ok());
+    // ω = sqrt(k / M_ll), M_ll = m n² = 1.25 kg: 0, 9, 2828 rad/s against kAutoStiffOmega.
+    const double omega = std::sqrt(k / 1.25);
+    CHECK(r.stats.method == (omega > exodyn::sim::kAutoStiffOmega ? SimulationOptions::Method::BDF
+                                                                  : SimulationOptions::Method::Adams));
+    o.rtol = 1e-11;  // tight: Adams whatever the springs
+    CHECK(runOneLink(k, o).stats.method == SimulationOptions::Method::Adams);
+  }
+  CHECK(exodyn::sim::kAutoStiffOmega < std::sqrt(1e7 / 1.25));  // both outcomes are tested
+  CHECK(exodyn::sim::kAutoStiffOmega > std::sqrt(1e2 / 1.25));
+}
+
+namespace {
+/// A tree of four links (a root, a child with a grandchild, a second child), links 1 and 3
+/// rigid or prescribed with delta = 0, no dampers: free motion under gravity.
+struct RigidCase {
+  exodyn::Model model;
+  Eigen::VectorXd q0, qd0;
+  RigidCase() {
+    model.setGravity(Eigen::Vector3d(-9.81, 0, 0));
+    model.addLink(exotest::makeLink("a", exodyn::kBase, 7.0, 0.12, 0.43, 0.45, 1e4));
+    model.addLink(exotest::makeLink("b", 0, 3.5, 0.05, 0.43, 0.43, 2e3));
+    model.addLink(exotest::makeLink("c", 1, 1.2, 0.006, 0.43, 0.25, 1e4, 3.0));
+    model.addLink(exotest::makeLink("d", 0, 1.0, 0.0075, 1.0, 0.3, 5e2));
+    q0.resize(12);
+    qd0.resize(12);
+    q0 << 2.8, 3.0, 1.7, 2.5, 0.05, -0.03, 0.02, 0.1, 0.45, 0.44, 0.25, 0.31;
+    qd0 << -1.5, 2.0, 0.5, 1.0, 0.2, -0.1, 0.3, 0.2, 0.0, 0.1, 0.0, -0.2;
+  }
+  std::vector<exodyn::LinkInputs> inputs(LengthMode mode) const {
+    std::vector<exodyn::LinkInputs> in(4);
+    in[0].length_mode = in[2].length_mode = mode;
+    return in;
+  }
+};
+}  // namespace
+
+TEST_CASE("rigid links: the motion and forces of prescribed delta = 0, without its cost",
+          "[simulation][rigid]") {
+  const RigidCase rc;
+  for (auto method : {SimulationOptions::Method::BDF, SimulationOptions::Method::ERK}) {
+    SimulationOptions o;
+    o.t_end = 2.0;
+    o.dt_out = 0.05;
+    o.rtol = 1e-11;
+    o.atol = 1e-12;
+    o.method = method;
+    struct Sample { Eigen::VectorXd q, qd, F; };
+    auto run = [&](LengthMode mode, bool dense, std::vector<Sample>& out) {
+      exodyn::sim::Simulator sim(rc.model, rc.inputs(mode), o);
+      sim.system().useDense(dense);
+      const auto r = sim.run(rc.q0, rc.qd0, [&](const exodyn::sim::SimulationSample& s) {
+        out.push_back({s.system.q(), s.system.qd(), s.system.actuatorForces()});
+        return true;
+      });
+      REQUIRE(r.ok());
+      CHECK(sim.system().nstate() == 2 * (8 + 2));  // angles of 4 links, 2 elastic lengths
+      return r;
+    };
+    std::vector<Sample> rigid, presc, dense;
+    const auto rr = run(LengthMode::Rigid, false, rigid);
+    const auto rp = run(LengthMode::Prescribed, false, presc);
+    run(LengthMode::Rigid, true, dense);  // the dense Cholesky of M_ff: an independent path
+    REQUIRE(rigid.size() == presc.size());
+    REQUIRE(rigid.size() == dense.size());
+    double dq = 0, dF = 0, dd = 0;
+    for (std::size_t k = 0; k < rigid.size(); ++k) {
+      CHECK(rigid[k].q[8] == 0.45);  // l = l0 exactly
+      CHECK(rigid[k].qd[10] == 0.0);
+      dq = std::max(dq, (rigid[k].q - presc[k].q).lpNorm<Eigen::Infinity>());
+      dF = std::max(dF, (rigid[k].F - presc[k].F).lpNorm<Eigen::Infinity>());
+      dd = std::max(dd, (rigid[k].q - dense[k].q).lpNorm<Eigen::Infinity>());
+    }
+    INFO("max |q_rigid - q_prescribed| " << dq << ", |F| " << dF << ", |q_rigid - q_dense| " << dd);
+    CHECK(dq < 1e-12);  // the same equations, to round-off
+    CHECK(dF < 1e-9);
+    CHECK(dd < 1e-8);
+    // The actuators F_1, F_3 are reported (the forces holding the lengths); no work, and
+    // the energy is conserved (the only damper is on the elastic link c).
+    REQUIRE(rr.work.size() == 2);
+    CHECK(rr.work[0].name == "F_1");
+    CHECK(rr.work[1].name == "F_3");
+    CHECK(rr.work_in == 0.0);
+    CHECK(rr.max_energy_residual < 1e-7);
+    CHECK(std::abs(rigid.back().F[0]) > 1.0);  // carries the links below it
+    // Prescribed delta = 0 integrates its zero work over every step; rigid does not.
+    CHECK(rr.stats.output_evals < rp.stats.output_evals);
+  }
+}
+
+TEST_CASE("rigid links: the O(n) constrained elimination equals the dense solve", "[simulation][rigid]") {
+  // Every mix of elastic, prescribed and rigid links on a 6-link tree, at random states.
+  const exodyn::Model model = exotest::makeModel({exodyn::kBase, 0, 1, 0, 3, exodyn::kBase}, 7);
+  std::mt19937 gen(3);
+  std::uniform_real_distribution<double> U(-1.0, 1.0);
+  for (int mask = 0; mask < 729; mask += 17) {
+    std::vector<exodyn::LinkInputs> in(6);
+    for (int i = 0, m = mask; i < 6; ++i, m /= 3) {
+      in[static_cast<std::size_t>(i)].length_mode = m % 3 == 0 ? LengthMode::Elastic : m % 3 == 1 ? LengthMode::Rigid : LengthMode::Prescribed;
+      in[static_cast<std::size_t>(i)].delta_length = Signal::sine(0.01, 0.02, 5.0, 0.1 * i);
+      in[static_cast<std::size_t>(i)].torque_phi = Torque::open(Signal::constant(0.2 * i));
+    }
+    exodyn::sim::SimulationSystem fast(model, in), slow(model, in);
+    slow.useDense(true);
+    Eigen::VectorXd q(18), qd(18);
+    for (int i = 0; i < 6; ++i) {
+      q[model.idxPhi(i)] = 3.0 * U(gen);
+      q[model.idxPsi(i)] = 1.2 * U(gen);
+      q[model.idxLength(i)] = model.link(i).rest_length * (1.0 + 0.1 * U(gen));
+      qd[model.idxPhi(i)] = U(gen);
+      qd[model.idxPsi(i)] = U(gen);
+      qd[model.idxLength(i)] = 0.1 * U(gen);
+    }
+    std::vector<double> y(static_cast<std::size_t>(fast.nstate())), a(y.size()), b(y.size());
+    fast.packState(q, qd, y.data());
+    REQUIRE(fast.rhs(0.7, y.data(), a.data()));
+    REQUIRE(slow.rhs(0.7, y.data(), b.data()));
+    fast.actuatorOutputs();
+    slow.actuatorOutputs();
+    double e = 0;
+    for (std::size_t k = 0; k < y.size(); ++k) e = std::max(e, std::abs(a[k] - b[k]) / (1.0 + std::abs(b[k])));
+    INFO("mask " << mask);
+    CHECK(e < 1e-10);
+    CHECK((fast.actuatorForces() - slow.actuatorForces()).lpNorm<Eigen::Infinity>() <
+          1e-9 * (1.0 + slow.actuatorForces().lpNorm<Eigen::Infinity>()));
+  }
+}

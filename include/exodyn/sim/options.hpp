@@ -18,11 +18,16 @@ namespace exodyn {
 namespace sim {
 
 struct SimulationOptions {
-  enum class Method { BDF, Adams };
+  /// The integrator (docs/simulation.md §5): CVODE's BDF (stiff) or Adams–Moulton, ARKODE's
+  /// adaptive explicit Runge–Kutta of `order` (ERK), or Auto: BDF or Adams, chosen per run by
+  /// the rule of chooseMethod().
+  enum class Method { BDF, Adams, ERK, Auto };
   double t_start = 0.0;
   double t_end = 1.0;     ///< [s]
   double dt_out = 0.01;   ///< output sample period [s]
   Method method = Method::BDF;
+  /// ERK: the order of the embedded pair, 5 (Dormand–Prince 5(4)) or 8 (Fehlberg 8(7)).
+  int order = 5;
   double rtol = 1e-8;
   double atol = 1e-10;              ///< scalar absolute tolerance
   std::vector<double> atol_vector;  ///< per state component [q_f; q̇_f], overrides atol if set
@@ -37,6 +42,9 @@ struct SimulationOptions {
   /// already emitted are the result.
   const volatile std::sig_atomic_t* stop_flag = nullptr;
 };
+
+/// The ERK orders ARKODE has a built-in embedded table for (sim/integrators.hpp).
+inline bool erkOrderValid(int order) { return order == 5 || order == 8; }
 
 /// The largest number of output samples (t_end − t_start) / dt_out: the sample times stay
 /// exact integers of a double (and of a long).
@@ -108,12 +116,41 @@ inline std::string checkOptions(const SimulationOptions& o, int nstate) {
   for (double a : o.atol_vector)
     if (!atol.admits(a, o)) return "atol: every entry " + atol.requirement(o) + ", found " + numberText(a);
   if (!(o.max_steps > 0)) return "max_steps must be > 0";
+  if (!erkOrderValid(o.order)) return "order must be 5 or 8, found " + std::to_string(o.order);
   return "";
+}
+
+/// The method's name in configs and summaries: "bdf", "adams", "erk", "auto".
+inline const char* integrationMethodName(SimulationOptions::Method m) {
+  switch (m) {
+    case SimulationOptions::Method::BDF: return "bdf";
+    case SimulationOptions::Method::Adams: return "adams";
+    case SimulationOptions::Method::ERK: return "erk";
+    default: return "auto";
+  }
+}
+
+/// `method: auto`'s thresholds (docs/simulation.md §5.2, measured): an axial mode faster
+/// than kAutoStiffOmega [rad/s] makes a run stiff, unless rtol is below kAutoTightRtol.
+constexpr double kAutoStiffOmega = 20.0;
+constexpr double kAutoTightRtol = 1e-9;
+
+/// What `method: auto` runs (docs/simulation.md §5.2): BDF when the fastest axial natural
+/// frequency ω_max = max_i sqrt(k_i / M_ll,i(q0)) over the elastic links (as exosim validate
+/// reports it; 0 without springs) exceeds kAutoStiffOmega and rtol >= kAutoTightRtol, Adams
+/// otherwise (rigid or soft links, or tight tolerances: there CVODE's variable-order Adams
+/// took the least CPU time of all methods, ARKODE's ERK included). Any other method is
+/// returned as it is.
+inline SimulationOptions::Method chooseMethod(const SimulationOptions& o, double omega_max) {
+  if (o.method != SimulationOptions::Method::Auto) return o.method;
+  return omega_max > kAutoStiffOmega && o.rtol >= kAutoTightRtol ? SimulationOptions::Method::BDF
+                                                                 : SimulationOptions::Method::Adams;
 }
 
 /// The free coordinates of a model under `inputs` (one per link), as indices into q in state
 /// order (docs/simulation.md §1): every angle φ_1..φ_n, ψ_1..ψ_n, then the length l_i of
-/// each elastic link. A prescribed length is a function of time, not part of the state.
+/// each elastic link. A prescribed length is a function of time, a rigid one constant: not
+/// part of the state.
 template <typename Model>
 std::vector<int> freeCoordinates(const Model& model, const std::vector<LinkInputs>& inputs) {
   std::vector<int> free;
@@ -121,7 +158,7 @@ std::vector<int> freeCoordinates(const Model& model, const std::vector<LinkInput
   for (int i = 0; i < n; ++i) free.push_back(model.idxPhi(i));
   for (int i = 0; i < n; ++i) free.push_back(model.idxPsi(i));
   for (int i = 0; i < n && i < static_cast<int>(inputs.size()); ++i)
-    if (inputs[static_cast<std::size_t>(i)].length_mode != LengthMode::Prescribed)
+    if (!lengthImposed(inputs[static_cast<std::size_t>(i)].length_mode))
       free.push_back(model.idxLength(i));
   return free;
 }
@@ -140,6 +177,8 @@ struct SimulationStats {
   /// Right-hand sides evaluated by exodyn itself: at output samples, and at the quadrature
   /// nodes of the work integrals when prescribed lengths need their forces (docs/simulation.md §3.2).
   long output_evals = 0;
+  /// The method that ran (method: auto resolved, docs/simulation.md §5).
+  SimulationOptions::Method method = SimulationOptions::Method::BDF;
 };
 
 /// Work of one actuator over the run, split by sign: the negative part is what recuperation
@@ -167,6 +206,7 @@ struct SimulationResult {
   double dissipated = 0.0;  ///< D(t_final): energy dissipated by the dampers
   double max_energy_residual = 0.0;  ///< max over samples of |E − E0 − W_in + D|
   double wall_time = 0.0;   ///< [s]
+  double cpu_time = 0.0;    ///< [s] of the process's CPU during run() (std::clock)
   bool ok() const { return status == SimulationStatus::Completed; }
 };
 

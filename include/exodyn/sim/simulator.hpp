@@ -1,12 +1,6 @@
-// exodyn — time integration with SUNDIALS CVODE 6 (docs/simulation.md). Target exodyn::sim.
+// exodyn — time integration with SUNDIALS 6: CVODE (BDF, Adams) or ARKODE's explicit
+// Runge–Kutta (docs/simulation.md). Target exodyn::sim.
 #pragma once
-
-#include <cvode/cvode.h>
-#include <nvector/nvector_serial.h>
-#include <sundials/sundials_context.h>
-#include <sunlinsol/sunlinsol_dense.h>
-#include <sunmatrix/sunmatrix_dense.h>
-#include <sunnonlinsol/sunnonlinsol_fixedpoint.h>
 
 #include <Eigen/Core>
 
@@ -15,7 +9,9 @@
 #include <csignal>
 #include <cmath>
 #include <cstdlib>
+#include <ctime>
 #include <functional>
+#include <limits>
 #include <memory>
 #include <sstream>
 #include <string>
@@ -25,6 +21,7 @@
 
 #include "exodyn/kinematics.hpp"
 #include "exodyn/names.hpp"
+#include "exodyn/sim/integrators.hpp"
 #include "exodyn/sim/kernels.hpp"
 #include "exodyn/sim/options.hpp"
 #include "exodyn/sim/system.hpp"
@@ -41,47 +38,6 @@ struct SimulationSample {
 };
 
 namespace detail {
-struct SunDeleter {
-  void operator()(std::remove_pointer_t<SUNContext> * p) const { SUNContext ctx = p; SUNContext_Free(&ctx); }
-  void operator()(std::remove_pointer_t<N_Vector> * p) const { N_VDestroy(p); }
-  void operator()(std::remove_pointer_t<SUNMatrix> * p) const { SUNMatDestroy(p); }
-  void operator()(std::remove_pointer_t<SUNLinearSolver> * p) const { SUNLinSolFree(p); }
-  void operator()(std::remove_pointer_t<SUNNonlinearSolver> * p) const { SUNNonlinSolFree(p); }
-};
-template <typename T>
-using SunPtr = std::unique_ptr<std::remove_pointer_t<T>, SunDeleter>;
-struct CvodeMem {
-  void* mem = nullptr;
-  ~CvodeMem() {
-    if (mem) CVodeFree(&mem);
-  }
-};
-
-inline std::string flagName(int flag) {
-  char* s = CVodeGetReturnFlagName(flag);
-  std::string out = s ? s : "CV_UNKNOWN";
-  std::free(s);
-  return out;
-}
-
-inline std::string flagMeaning(int flag) {
-  switch (flag) {
-    case CV_TOO_MUCH_WORK: return "too many steps";
-    case CV_TOO_MUCH_ACC: return "the requested accuracy cannot be reached";
-    case CV_ERR_FAILURE: return "repeated error-test failures (or |h| = h_min)";
-    case CV_CONV_FAILURE: return "repeated nonlinear-solver convergence failures";
-    case CV_LSETUP_FAIL: return "the linear solver setup failed";
-    case CV_LSOLVE_FAIL: return "the linear solve failed";
-    case CV_RHSFUNC_FAIL: return "the right-hand side failed unrecoverably";
-    case CV_FIRST_RHSFUNC_ERR: return "the right-hand side failed at the first call";
-    case CV_REPTD_RHSFUNC_ERR: return "the right-hand side failed repeatedly (mass matrix not positive definite)";
-    case CV_UNREC_RHSFUNC_ERR: return "the right-hand side failed and could not recover";
-    case CV_RTFUNC_FAIL: return "a root function failed";
-    case CV_TOO_CLOSE: return "t_end is too close to t_start";
-    default: return "CVODE error";
-  }
-}
-
 inline std::string num(double v) {
   std::ostringstream s;
   s.precision(6);
@@ -90,7 +46,8 @@ inline std::string num(double v) {
 }
 }  // namespace detail
 
-/// Integrates a SimulationSystem with CVODE (BDF + dense Newton, or Adams + fixed point).
+/// Integrates a SimulationSystem with CVODE (BDF + dense Newton, or Adams + fixed point) or
+/// ARKODE's ERKStep (explicit Runge–Kutta), per SimulationOptions::method.
 /// Sundials objects live for one run() and are released by RAII whatever happens.
 class Simulator {
  public:
@@ -116,11 +73,13 @@ class Simulator {
   SimulationResult run(const Eigen::VectorXd& q0, const Eigen::VectorXd& qd0,
                        const SampleCallback& on_sample) {
     const auto wall0 = std::chrono::steady_clock::now();
+    const std::clock_t cpu0 = std::clock();
     SimulationResult res;
     res.t_final = opt_.t_start;
     for (const Actuator& a : sys_.actuators()) res.work.push_back({a.name, 0.0, 0.0});
     auto finish = [&](SimulationResult& r) -> SimulationResult {
       r.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+      r.cpu_time = static_cast<double>(std::clock() - cpu0) / CLOCKS_PER_SEC;
       return r;
     };
     const std::string bad = checkInput(q0, qd0);
@@ -165,40 +124,13 @@ class Simulator {
       return finish(res);
     }
 
-    detail::CvodeMem cv;
-    cv.mem = CVodeCreate(opt_.method == SimulationOptions::Method::BDF ? CV_BDF : CV_ADAMS, ctx.get());
-    if (!cv.mem) return fail(res, "CVodeCreate failed", finish);
-    CVodeSetErrHandlerFn(cv.mem, &Simulator::errHandler, this);
-    int flag = CVodeInit(cv.mem, &Simulator::rhsFn, opt_.t_start, y.get());
-    if (flag == CV_SUCCESS) flag = CVodeSetUserData(cv.mem, this);
-    if (flag == CV_SUCCESS) {
-      if (!opt_.atol_vector.empty()) {
-        detail::SunPtr<N_Vector> av(N_VNew_Serial(ns, ctx.get()));
-        std::copy(opt_.atol_vector.begin(), opt_.atol_vector.end(), N_VGetArrayPointer(av.get()));
-        flag = CVodeSVtolerances(cv.mem, opt_.rtol, av.get());
-      } else {
-        flag = CVodeSStolerances(cv.mem, opt_.rtol, opt_.atol);
-      }
+    res.stats.method = chooseMethod(opt_, opt_.method == SimulationOptions::Method::Auto ? fastestAxialOmega() : 0.0);
+    detail::Integrator integ(res.stats.method);
+    {
+      const std::string err = integ.setup(opt_, &Simulator::rhsFn, &Simulator::errHandler, this, y.get(), ctx.get());
+      if (!err.empty()) return fail(res, err + " " + last_error_, finish);
     }
-    detail::SunPtr<SUNMatrix> A;
-    detail::SunPtr<SUNLinearSolver> LS;
-    detail::SunPtr<SUNNonlinearSolver> NLS;
-    if (flag == CV_SUCCESS && opt_.method == SimulationOptions::Method::BDF) {
-      A.reset(SUNDenseMatrix(ns, ns, ctx.get()));
-      LS.reset(detail::EigenDenseSolver::create(ns, ctx.get()));
-      if (!A || !LS) return fail(res, "dense matrix / linear solver creation failed", finish);
-      flag = CVodeSetLinearSolver(cv.mem, LS.get(), A.get());
-    } else if (flag == CV_SUCCESS) {
-      NLS.reset(SUNNonlinSol_FixedPoint(y.get(), 0, ctx.get()));
-      if (!NLS) return fail(res, "fixed-point solver creation failed", finish);
-      flag = CVodeSetNonlinearSolver(cv.mem, NLS.get());
-    }
-    if (flag == CV_SUCCESS) flag = CVodeSetMaxNumSteps(cv.mem, -1);  // budget enforced below
-    if (flag == CV_SUCCESS && opt_.max_step > 0) flag = CVodeSetMaxStep(cv.mem, opt_.max_step);
-    if (flag == CV_SUCCESS) flag = CVodeSetStopTime(cv.mem, opt_.t_end);
-    if (flag == CV_SUCCESS) flag = CVodeRootInit(cv.mem, 2 * sys_.model().nlinks(), &Simulator::rootFn);
-    if (flag == CV_SUCCESS) flag = CVodeSetMaxHnilWarns(cv.mem, -1);
-    if (flag != CV_SUCCESS) return fail(res, "CVODE setup failed: " + detail::flagName(flag) + " " + last_error_, finish);
+    integ_ = &integ;
 
     // Energies and the first sample.
     const double E0 = sampleEnergy(opt_.t_start, yv);
@@ -207,6 +139,10 @@ class Simulator {
     bool stop = !emit(on_sample, opt_.t_start, work, diss, E0, res);
     double t = opt_.t_start;
     long steps = 0;
+    // ERK: every output time is a stop time, so that samples are step ends (ARKODE's
+    // interpolant is of degree 5 at most, below the order of its higher-order tables).
+    const bool stop_at_outputs = integ.erk();
+    double tstop = opt_.t_end;
     while (!stop && t < opt_.t_end) {
       if (opt_.stop_flag && *opt_.stop_flag != 0) {
         stop = true;
@@ -217,49 +153,66 @@ class Simulator {
         res.flag_name = "CV_TOO_MUCH_WORK";
         res.message = "the step budget (max_steps = " + std::to_string(opt_.max_steps) +
                       ") ran out at t = " + detail::num(t) + " s";
-        emitLastGood(cv.mem, ytmp.get(), on_sample, t, work, diss, E0, res);
+        emitLastGood(ytmp.get(), on_sample, t, work, diss, E0, res);
         break;
+      }
+      if (stop_at_outputs && k_out < lastOutput() && outputTime(k_out + 1) != tstop) {
+        tstop = outputTime(k_out + 1);
+        integ.setStopTime(tstop);
       }
       double tret = t;
       nan_report_.clear();
-      flag = CVode(cv.mem, opt_.t_end, y.get(), &tret, CV_ONE_STEP);
+      int flag = integ.step(opt_.t_end, y.get(), &tret);
       ++steps;
       if (flag < 0) {
         res.status = SimulationStatus::Failed;
-        res.flag_name = detail::flagName(flag);
+        res.flag_name = integ.flagName(flag);
         std::ostringstream m;
-        m << "CVODE failed at t = " << detail::num(t) << " s with " << res.flag_name << " ("
+        m << integ.name() << " failed at t = " << detail::num(t) << " s with " << res.flag_name << " ("
           << detail::flagMeaning(flag) << ")";
         if (!nan_report_.empty()) m << ": " << nan_report_;
-        else m << worstComponents(cv.mem, ewt.get(), ele.get());
+        else m << worstComponents(ewt.get(), ele.get());
         res.message = m.str();
-        emitLastGood(cv.mem, ytmp.get(), on_sample, t, work, diss, E0, res);
+        emitLastGood(ytmp.get(), on_sample, t, work, diss, E0, res);
         break;
       }
-      // Work integrals and samples over (t, tret], split at each output time.
+      // The singularity margins (docs/simulation.md §4) at the step's end; if one is crossed,
+      // the crossing time along the step's interpolant ends the run there.
+      ++res.stats.root_evals;
+      double tend = tret;
+      const bool singular = !regular(tret, yv);
+      if (singular) tend = crossing(t, tret, ytmp.get());
+      // Work integrals and samples over (t, tend], split at each output time.
       double a = t;
       for (;;) {
         const double t_next = outputTime(k_out + 1);
         const bool is_output = k_out < lastOutput() &&
-                               (t_next <= tret + 1e-12 * opt_.dt_out || flag == CV_TSTOP_RETURN);
-        const double b = is_output ? std::min(t_next, tret) : tret;
-        integrateWork(cv.mem, ytmp.get(), a, b, work, diss, res);
+                               (t_next <= tend + 1e-12 * opt_.dt_out ||
+                                (!singular && flag == CV_TSTOP_RETURN && tend >= opt_.t_end));
+        const double b = is_output ? std::min(t_next, tend) : tend;
+        integrateWork(ytmp.get(), a, b, work, diss, res);
         a = b;
         if (!is_output) break;
         ++k_out;
-        CVodeGetDky(cv.mem, b, 0, ytmp.get());
-        if (!emit(on_sample, b, work, diss, E0, res, N_VGetArrayPointer(ytmp.get()))) {
+        const double* ys = yv;
+        if (b != tret) {
+          integ.dky(b, ytmp.get());
+          ys = N_VGetArrayPointer(ytmp.get());
+        }
+        if (!emit(on_sample, b, work, diss, E0, res, ys)) {
           stop = true;
           break;
         }
       }
-      t = tret;
-      if (flag == CV_ROOT_RETURN) {
+      t = tend;
+      if (singular && !stop) {
         res.status = SimulationStatus::Singular;
         res.flag_name = "SINGULAR";
-        sys_.expand(t, yv);
+        integ.dky(t, ytmp.get());
+        const double* ys = N_VGetArrayPointer(ytmp.get());
+        sys_.expand(t, ys);
         res.message = singularityReport(t);
-        emit(on_sample, t, work, diss, E0, res, yv);
+        if (t > res.t_final) emit(on_sample, t, work, diss, E0, res, ys);
         break;
       }
     }
@@ -271,7 +224,8 @@ class Simulator {
     res.t_final = t;
     res.work_in = work;
     res.dissipated = diss;
-    collectStats(cv.mem, res.stats);
+    integ.collectStats(res.stats);
+    integ_ = nullptr;
     return finish(res);
   }
 
@@ -308,26 +262,59 @@ class Simulator {
 
   std::string linkLabel(int i) const { return exodyn::linkLabel(i, sys_.model().link(i).name); }
 
-  /// Root functions (docs/simulation.md §4): cos²ψ_i − margin², l_i − margin·l0_i.
-  void roots(double t, const double* y, double* g) {
+  /// The singularity margins (docs/simulation.md §4): min over links of cos²ψ_i − margin²
+  /// and l_i − margin·l0_i (> 0: regular). Leaves the full q of (t, y) in the system.
+  double margin(double t, const double* y) {
     sys_.expand(t, y);
     const Model& m = sys_.model();
     const double c2 = opt_.cos_psi_margin * opt_.cos_psi_margin;
+    double g = std::numeric_limits<double>::infinity();
     for (int i = 0; i < m.nlinks(); ++i) {
       const double c = std::cos(sys_.q()[m.idxPsi(i)]);
-      g[i] = c * c - c2;
-      g[m.nlinks() + i] = sys_.q()[m.idxLength(i)] - opt_.length_margin * m.link(i).rest_length;
+      g = std::min(g, c * c - c2);
+      g = std::min(g, sys_.q()[m.idxLength(i)] - opt_.length_margin * m.link(i).rest_length);
     }
+    return g;
+  }
+  bool regular(double t, const double* y) { return margin(t, y) > 0; }
+
+  /// The first time in (a, b] at which a margin is crossed, b's margin being crossed: by
+  /// bisection along the last step's interpolant, to 1e-13 of the step (what CVODE's root
+  /// finder did before, docs/simulation.md §4). Returns the end of the bracket, on or past
+  /// the margin.
+  double crossing(double a, double b, N_Vector ytmp) {
+    const double tol = 1e-13 * std::max(std::abs(b - a), std::abs(b) * 1e-3);
+    for (int it = 0; it < 200 && b - a > tol; ++it) {
+      const double mid = 0.5 * (a + b);
+      integ_->dky(mid, ytmp);
+      if (regular(mid, N_VGetArrayPointer(ytmp))) a = mid;
+      else b = mid;
+    }
+    return b;
   }
 
   std::string singularityCheck(double t) {
-    std::vector<double> g(static_cast<std::size_t>(2 * sys_.model().nlinks()));
     std::vector<double> y(static_cast<std::size_t>(sys_.nstate()));
     sys_.packState(sys_.q(), sys_.qd(), y.data());
-    roots(t, y.data(), g.data());
-    for (double v : g)
-      if (!(v > 0)) return singularityReport(t);
-    return "";
+    return regular(t, y.data()) ? "" : singularityReport(t);
+  }
+
+  /// ω_max = max sqrt(k_i / M_ll,i) over the elastic links with springs at the state in the
+  /// system (the initial one), as exosim validate reports it; 0 without springs.
+  double fastestAxialOmega() {
+    const Model& m = sys_.model();
+    double w = 0.0;
+    bool any = false;
+    for (int i = 0; i < m.nlinks(); ++i)
+      if (!sys_.prescribed(i) && m.link(i).stiffness > 0) any = true;
+    if (!any) return 0.0;
+    massMatrix(m, sys_.data(), sys_.q());
+    for (int i = 0; i < m.nlinks(); ++i) {
+      if (sys_.prescribed(i) || !(m.link(i).stiffness > 0)) continue;
+      const double M = sys_.data().M(m.idxLength(i), m.idxLength(i));
+      w = std::max(w, M > 0 ? std::sqrt(m.link(i).stiffness / M) : std::numeric_limits<double>::infinity());
+    }
+    return w;
   }
 
   std::string singularityReport(double t) const {
@@ -361,10 +348,10 @@ class Simulator {
 
   /// After a failure at t (the end of the last successful step): the last good state as
   /// the final sample, unless it was just emitted as an output sample (docs/simulation.md §6).
-  void emitLastGood(void* mem, N_Vector ytmp, const SampleCallback& cb, double t, double work,
+  void emitLastGood(N_Vector ytmp, const SampleCallback& cb, double t, double work,
                     double diss, double E0, SimulationResult& res) {
     if (!(t > res.t_final)) return;  // res.t_final: the time of the last sample emitted
-    if (CVodeGetDky(mem, t, 0, ytmp) != CV_SUCCESS) return;
+    if (integ_->dky(t, ytmp) != 0) return;
     const double* y = N_VGetArrayPointer(ytmp);
     for (int k = 0; k < sys_.nstate(); ++k)
       if (!std::isfinite(y[k])) return;
@@ -392,18 +379,18 @@ class Simulator {
 
   /// Gauss–Legendre (3 points) of the input powers and the dissipation over [a, b] along
   /// CVODE's interpolant of the last step.
-  void integrateWork(void* mem, N_Vector ytmp, double a, double b, double& work, double& diss,
+  void integrateWork(N_Vector ytmp, double a, double b, double& work, double& diss,
                      SimulationResult& res) {
-    if (!(b > a)) return;
+    if (!(b > a) || !sys_.hasWork()) return;
     static const double x[3] = {-0.7745966692414834, 0.0, 0.7745966692414834};
     static const double w[3] = {5.0 / 9.0, 8.0 / 9.0, 5.0 / 9.0};
     const double half = 0.5 * (b - a), mid = 0.5 * (a + b);
     scratch_.resize(static_cast<std::size_t>(sys_.nstate()));
     for (int k = 0; k < 3; ++k) {
       const double tk = mid + half * x[k];
-      CVodeGetDky(mem, tk, 0, ytmp);
+      integ_->dky(tk, ytmp);
       sys_.powersAt(tk, N_VGetArrayPointer(ytmp), scratch_.data());
-      if (!sys_.prescribedLinks().empty()) ++res.stats.output_evals;
+      if (sys_.powersNeedRhs()) ++res.stats.output_evals;
       const auto& P = sys_.actuatorPowers();
       for (Eigen::Index j = 0; j < P.size(); ++j) {
         const double e = half * w[k] * P[j];
@@ -414,8 +401,8 @@ class Simulator {
     }
   }
 
-  std::string worstComponents(void* mem, N_Vector ewt, N_Vector ele) const {
-    if (CVodeGetErrWeights(mem, ewt) != CV_SUCCESS || CVodeGetEstLocalErrors(mem, ele) != CV_SUCCESS) return "";
+  std::string worstComponents(N_Vector ewt, N_Vector ele) const {
+    if (!integ_->errWeightsAndLocalErrors(ewt, ele)) return "";
     const double* w = N_VGetArrayPointer(ewt);
     const double* e = N_VGetArrayPointer(ele);
     std::vector<std::pair<double, int>> v;
@@ -425,19 +412,8 @@ class Simulator {
     s << "; largest weighted local errors:";
     for (std::size_t k = 0; k < std::min<std::size_t>(3, v.size()); ++k)
       s << (k ? "," : "") << " " << names_[static_cast<std::size_t>(v[k].second)] << " (" << detail::num(v[k].first) << ")";
-    if (!last_error_.empty()) s << "; CVODE: " << last_error_;
+    if (!last_error_.empty()) s << "; " << integ_->name() << ": " << last_error_;
     return s.str();
-  }
-
-  static void collectStats(void* mem, SimulationStats& s) {
-    CVodeGetNumSteps(mem, &s.steps);
-    CVodeGetNumRhsEvals(mem, &s.rhs_evals);
-    CVodeGetNumErrTestFails(mem, &s.err_test_fails);
-    CVodeGetNumNonlinSolvIters(mem, &s.nonlin_iters);
-    CVodeGetNumNonlinSolvConvFails(mem, &s.nonlin_conv_fails);
-    CVodeGetNumGEvals(mem, &s.root_evals);
-    if (CVodeGetNumJacEvals(mem, &s.jac_evals) != CV_SUCCESS) s.jac_evals = 0;
-    if (CVodeGetNumLinRhsEvals(mem, &s.lin_rhs_evals) != CV_SUCCESS) s.lin_rhs_evals = 0;
   }
 
   std::string describeNonFinite(double t, const double* y, const double* ydot) const {
@@ -474,18 +450,6 @@ class Simulator {
     return 0;
   }
 
-  static int rootFn(double t, N_Vector y, double* g, void* user) {
-    auto* self = static_cast<Simulator*>(user);
-    const double* yv = N_VGetArrayPointer(y);
-    self->roots(t, yv, g);
-    // CVODE's root finder can loop forever on NaN: fail instead.
-    if (!allFinite(g, 2 * self->sys_.model().nlinks())) {
-      self->nan_report_ = self->describeNonFinite(t, yv, nullptr) + " (in a root function)";
-      return -1;
-    }
-    return 0;
-  }
-
   static void errHandler(int, const char* module, const char* function, char* msg, void* user) {
     auto* self = static_cast<Simulator*>(user);
     self->last_error_ = std::string(module ? module : "") + "/" + (function ? function : "") + ": " + (msg ? msg : "");
@@ -496,6 +460,7 @@ class Simulator {
   std::vector<std::string> names_;
   std::vector<double> scratch_;
   std::string nan_report_, last_error_;
+  detail::Integrator* integ_ = nullptr;  ///< during run()
 };
 
 }  // namespace sim

@@ -23,6 +23,7 @@
 #include "exodyn/model.hpp"
 #include "exodyn/rules/axial.hpp"
 #include "exodyn/names.hpp"
+#include "exodyn/sim/constrained.hpp"
 #include "exodyn/sim/options.hpp"
 
 namespace exodyn {
@@ -72,6 +73,8 @@ class SimulationSystem {
     free_ = sim::freeCoordinates(model_, inputs_);
     for (int i = 0; i < n; ++i)
       if (prescribed(i)) prescribed_.push_back(i);
+    for (int i = 0; i < n; ++i) has_prescribed_ = has_prescribed_ || (prescribed(i) && !rigid(i));
+    constrained_ = ConstrainedDynamics(model_, prescribedFlags(inputs_));
     // Actuators in link order: torques, then the axial force or the length actuator.
     for (int i = 0; i < n; ++i) {
       const LinkInputs& in = inputs_[static_cast<std::size_t>(i)];
@@ -110,14 +113,11 @@ class SimulationSystem {
     Mff_.setZero(nf, nf);
     rhs_f_.setZero(nf);
     llt_.compute(Matrix::Identity(nf, nf));  // sizes the factor: assigning an LLT copies its unset info() (UBSan)
-    const int np = static_cast<int>(prescribed_.size());
-    qdd0_.setZero(nq);
-    unit_.setZero(nq);
-    Scols_.setZero(nq, np);
-    S_.setZero(np, np);
-    lambda_.setZero(np);
-    prescribed_force_.setZero(np);
-    Sllt_.compute(Matrix::Identity(np, np));
+    link_force_.setZero(n);
+    prescribed_force_.setZero(static_cast<Eigen::Index>(prescribed_.size()));
+    // Rigid links do no work (l̇ = 0): their actuators F_i need no quadrature.
+    for (const Actuator& a : actuators_) has_work_ = has_work_ || !(a.kind == Actuator::Kind::PrescribedLength && rigid(a.link));
+    for (int i = 0; i < n; ++i) has_work_ = has_work_ || model_.link(i).damping != 0.0;
     power_.setZero(static_cast<Eigen::Index>(actuators_.size()));
     force_.setZero(static_cast<Eigen::Index>(actuators_.size()));
   }
@@ -125,12 +125,16 @@ class SimulationSystem {
   /// The model actually integrated: prescribed links have their spring and damper removed.
   const Model& model() const { return model_; }
   const std::vector<LinkInputs>& inputs() const { return inputs_; }
-  bool prescribed(int i) const {
-    return inputs_[static_cast<std::size_t>(i)].length_mode == LengthMode::Prescribed;
-  }
+  /// Link i's length is imposed: prescribed or rigid (docs/simulation.md §2.1).
+  bool prescribed(int i) const { return lengthImposed(inputs_[static_cast<std::size_t>(i)].length_mode); }
+  bool rigid(int i) const { return inputs_[static_cast<std::size_t>(i)].length_mode == LengthMode::Rigid; }
   /// Indices into q of the free coordinates, in state order (angles, then elastic lengths).
   const std::vector<int>& freeCoordinates() const { return free_; }
+  /// The links whose length is imposed (prescribed or rigid), in link order.
   const std::vector<int>& prescribedLinks() const { return prescribed_; }
+  /// Whether powersAt() evaluates the right-hand side: a prescribed (not rigid) length's
+  /// force does work.
+  bool powersNeedRhs() const { return has_prescribed_; }
   const std::vector<Actuator>& actuators() const { return actuators_; }
   int nfree() const { return static_cast<int>(free_.size()); }
   /// State y = [q_f; q̇_f].
@@ -154,7 +158,7 @@ class SimulationSystem {
     }
     for (int i : prescribed_) {
       double dl = 0, dld = 0, dldd = 0;
-      inputs_[static_cast<std::size_t>(i)].delta_length.eval(t, dl, dld, dldd);
+      if (!rigid(i)) inputs_[static_cast<std::size_t>(i)].delta_length.eval(t, dl, dld, dldd);
       const int r = model_.idxLength(i);
       q_[r] = model_.link(i).rest_length + dl;
       qd_[r] = dld;
@@ -184,34 +188,19 @@ class SimulationSystem {
   void useDense(bool dense) { dense_ = dense; }
 
  private:
-  /// O(n) (docs/simulation.md §3.1): q̈⁰ = forwardDynamicsRecursive with Q_p = 0, then the
-  /// forces λ on the prescribed rows that give them their known q̈_p: with s_p = M⁻¹ e_p,
-  /// S λ = q̈_p − q̈⁰_p (S_p'p = s_p[l_p']), q̈ = q̈⁰ + Σ λ_p s_p, and F_p = λ_p. Cost
-  /// O(n (1 + n_p)).
+  /// O(n) (docs/simulation.md §3.1): forwardDynamicsRecursive, or with imposed lengths the
+  /// constrained elimination of sim/constrained.hpp, which also gives their forces F_p.
   bool rhsRecursive() {
-    forwardDynamicsRecursive(model_, data_, q_, qd_, Q_);
-    if (data_.mass_factor_info != Eigen::Success) return false;
-    const int np = static_cast<int>(prescribed_.size());
-    if (np == 0) {
+    if (prescribed_.empty()) {
+      forwardDynamicsRecursive(model_, data_, q_, qd_, Q_);
+      if (data_.mass_factor_info != Eigen::Success) return false;
       for (int r : free_) qdd_[r] = data_.qdd[r];
       return true;
     }
-    qdd0_ = data_.qdd;
-    for (int a = 0; a < np; ++a) {
-      unit_.setZero();
-      unit_[model_.idxLength(prescribed_[static_cast<std::size_t>(a)])] = 1.0;
-      solveMass(model_, data_, unit_, Scols_.col(a));
-    }
-    for (int a = 0; a < np; ++a) {
-      const int ra = model_.idxLength(prescribed_[static_cast<std::size_t>(a)]);
-      lambda_[a] = qdd_[ra] - qdd0_[ra];
-      for (int b = 0; b < np; ++b) S_(a, b) = Scols_(ra, b);
-    }
-    Sllt_.compute(S_);
-    if (Sllt_.info() != Eigen::Success) return false;
-    Sllt_.solveInPlace(lambda_);
-    for (int r : free_) qdd_[r] = qdd0_[r] + Scols_.row(r).dot(lambda_);
-    for (int a = 0; a < np; ++a) prescribed_force_[a] = lambda_[a];
+    if (!constrained_.forward(model_, data_, q_, qd_, Q_, qdd_, link_force_)) return false;
+    for (int r : free_) qdd_[r] = data_.qdd[r];
+    for (std::size_t a = 0; a < prescribed_.size(); ++a)
+      prescribed_force_[static_cast<Eigen::Index>(a)] = link_force_[prescribed_[a]];
     return true;
   }
 
@@ -274,7 +263,7 @@ class SimulationSystem {
   /// side is needed only for the forces of prescribed lengths; torques and axial forces
   /// depend on (t, q, q̇) alone. Returns false if the right-hand side fails.
   bool powersAt(double t, const double* y, double* scratch) {
-    if (!prescribed_.empty()) {
+    if (has_prescribed_) {
       if (!rhs(t, y, scratch)) return false;
     } else {
       expand(t, y);
@@ -283,6 +272,10 @@ class SimulationSystem {
     actuatorOutputs();
     return true;
   }
+
+  /// Whether anything does work: an actuator or a damper (else W_in = D = 0 and the
+  /// Simulator skips their quadrature).
+  bool hasWork() const { return has_work_; }
 
   /// Power dissipated by the dampers of the elastic links, Σ c_i l̇_i².
   double dissipation() const {
@@ -374,11 +367,12 @@ class SimulationSystem {
   Vector Q_inputs_;
   Matrix Mff_;
   Eigen::LLT<Matrix> llt_;
-  // O(n) path with prescribed lengths.
-  Vector qdd0_, unit_, lambda_, prescribed_force_;
-  Matrix Scols_, S_;
-  Eigen::LLT<Matrix> Sllt_;
+  // O(n) path with imposed lengths.
+  ConstrainedDynamics constrained_;
+  Vector link_force_, prescribed_force_;
+  bool has_prescribed_ = false;  ///< a prescribed (not rigid) length: its power needs F_p
   bool dense_ = false;
+  bool has_work_ = false;
   // Joints, joint motors and external forces (docs/model.md §12).
   bool joints_given_ = false;
   Joints joints_;

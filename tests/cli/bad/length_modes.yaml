@@ -47,7 +47,7 @@ links:
 # expect: bad/length_modes.yaml:17:29: links[1].initial.length_rate: the length of a prescribed link is imposed, rest_length + delta(t): its initial length rate is delta'(0); remove initial.length_rate
 # expect: bad/length_modes.yaml:18:13: links[1].force.axial: the length of a prescribed link is imposed: its axial force is an output, F_2 (remove force.axial, or make the link elastic)
 # expect: bad/length_modes.yaml:24:13: links[2].length.delta: missing required key 'delta' (the imposed length change delta(t) = l(t) - rest_length [m], which mode: prescribed needs)
-# expect: bad/length_modes.yaml:30:20: links[3].length.mode: expected elastic or prescribed, found the string 'presribed'; did you mean 'prescribed'?
+# expect: bad/length_modes.yaml:30:20: links[3].length.mode: expected elastic, prescribed or rigid, found the string 'presribed'; did you mean 'prescribed'?
 # expect: bad/length_modes.yaml:36:39: links[4].length.delta: the imposed length rest_length + delta(t) must stay > 0 [m]; it falls to -0.01 m (rest_length 0.05 m)
 # expect: bad/length_modes.yaml:42:13: links[5].length: expected a map of length settings (mode, delta), found the number 0.06; the unstretched length is 'rest_length', the initial one 'initial.length'
 # expect-lines: 8

@@ -20,7 +20,7 @@ simulation:
 # What exosim must say (checked by run_exosim.cmake):
 # expect: bad/simulation_keys.yaml:10:3: simulation.t_edn: unknown key 't_edn'; did you mean 't_end'?
 # expect: bad/simulation_keys.yaml:11:11: simulation.dt_out: expected a number [s], found the string "0.01" (quoted: remove the quotes for a number)
-# expect: bad/simulation_keys.yaml:12:11: simulation.method: expected bdf or adams, found the string 'bfd'; did you mean 'bdf'?
+# expect: bad/simulation_keys.yaml:12:11: simulation.method: expected bdf, adams, erk or auto, found the string 'bfd'; did you mean 'bdf'?
 # expect: bad/simulation_keys.yaml:13:9: simulation.rtol: must be > 0, found -1.0e-8
 # expect: bad/simulation_keys.yaml:14:9: simulation.atol: expected 6 entries, one per state component (phi_1, psi_1, l_1, dphi_1, dpsi_1, dl_1), found 2
 # expect: bad/simulation_keys.yaml:15:13: simulation.max_step: must be >= 0 [s], found -1
