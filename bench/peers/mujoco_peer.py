@@ -9,7 +9,7 @@ the rod with its spring (k, rest at slide 0), or no slide for a rigid link
 slide moves it with the length, as exodyn's COM at n l does for n = 1), with the rotary
 inertia I about the axes across the rod (MuJoCo: diaginertia (eps, I, I), eps = 1e-10 about
 the rod, which exodyn's rods do not have). The same initial state (from rest, the links
-turned and, elastic, stretched), gravity -z, 1 s.
+turned and, elastic, stretched), gravity -x (on the angle chart's equator, far from its poles), 1 s.
 
 Tip error: the largest distance over the samples (every 10 ms) between the last link's tip
 and the engine's own reference: exosim with Adams at rtol 1e-13, MuJoCo's RK4 at dt 1e-5
@@ -71,7 +71,7 @@ def mjcf(links, rigid, dt, integrator):
                 '<inertial pos="%r 0 0" mass="%r" diaginertia="1e-10 %r %r"/>%s%s</body>'
                 % (i, pos, i, i, slide, l, m, I, I,
                    '<site name="tip" pos="%r 0 0"/>' % l if i == len(links) - 1 else "", body(i + 1)))
-    return ('<mujoco><option timestep="%r" integrator="%s" gravity="0 0 %r"><flag contact="disable"/></option>'
+    return ('<mujoco><option timestep="%r" integrator="%s" gravity="%r 0 0"><flag contact="disable"/></option>'
             '<worldbody>%s</worldbody></mujoco>' % (dt, integrator, -G, body(0)))
 
 
@@ -122,7 +122,7 @@ def absolute_state(links, init, rigid):
 
 def exosim_config(links, init, rigid, method, order, rtol):
     st = absolute_state(links, init, rigid)
-    y = ["schema_version: 1", "gravity: [0, 0, %r]" % -G, "links:"]
+    y = ["schema_version: 1", "gravity: [%r, 0, 0]" % -G, "links:"]
     for i, ((m, I, l, k), (phi, psi, length)) in enumerate(zip(links, st)):
         y += ["  - name: L%d" % (i + 1), "    parent: %s" % ("base" if i == 0 else "L%d" % i),
               "    mass: %r" % m, "    inertia: %r" % I, "    com_ratio: 1.0", "    rest_length: %r" % l]
@@ -192,7 +192,7 @@ def main():
                         results[name] = (cpu, "rtol %.0e" % rtol)
                         break
             for name, integ in (("MuJoCo RK4", "RK4"), ("MuJoCo Euler", "Euler")):
-                for dt in (4e-3, 2e-3, 1e-3, 5e-4, 2.5e-4, 1e-4, 5e-5, 2e-5, 1e-5):
+                for dt in (5e-3, 2e-3, 1e-3, 5e-4, 2.5e-4, 1e-4, 5e-5, 2e-5, 1e-5):
                     if integ == "Euler" and dt > 1e-4 and name in results:
                         break
                     tips, cpu = mujoco_tips(links, init, rigid, dt, integ, args.repeat)
