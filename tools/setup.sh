@@ -9,8 +9,8 @@
 #                                       scikit-build-core, pytest from PyPI; docs/python.md;
 #                                       EXODYN_BUILD_PYTHON=0 leaves it out)
 #   bash tools/setup.sh --only exosim   only exosim (build/bin/exosim) and what it needs: the
-#                                       compiler, CMake, Eigen, yaml-cpp, CLI11 and CVODE (its
-#                                       runtime library, plus the headers of libsundials-dev
+#                                       compiler, CMake, Eigen, yaml-cpp, CLI11 and CVODE and ARKODE (their
+#                                       runtime libraries, plus the headers of libsundials-dev
 #                                       unpacked under build/_deps/ when that package is not
 #                                       installed: it would bring MPI, PETSc and gfortran along)
 #
@@ -74,7 +74,9 @@ if [[ -n "$only" ]]; then
   if [[ "${EXODYN_SKIP_PACKAGES:-0}" == 1 ]] || installed libsundials-dev; then
     PACKAGES+=(libsundials-dev)
   else
-    PACKAGES+=(libsundials-cvode6)  # libsundials_cvode.so.6 holds every module exosim uses
+    # libsundials_cvode.so.6 holds every module of CVODE that exosim uses (method bdf, adams);
+    # libsundials_arkode.so.5 ARKODE's, for method erk (cmake/exodynFindCvode.cmake)
+    PACKAGES+=(libsundials-cvode6 libsundials-arkode5)
     cvode_headers=build/_deps/libsundials-dev
   fi
 fi
