@@ -424,24 +424,24 @@ class Loader {
 
   void build() {
     const int n = static_cast<int>(links_.size());
+    std::vector<exodyn::Link> links;  // added at once: O(n) (Model::addLinks)
+    links.reserve(links_.size());
     for (const StagedLink& s : links_) {
       links.push_back(s.link);
       cfg_.names.push_back(s.link.name);
       cfg_.inputs.push_back(s.inputs);
     }
+    cfg_.model.addLinks(links);
     cfg_.model.setGravity(cfg_.chart * gravity_);  // the chart's frame (docs/config.md, `chart`)
     cfg_.joints = exodyn::Joints(n);
     cfg_.joints.setBaseFrame(cfg_.chart);  // the roots' axes are in the user's world
     for (int i = 0; i < n; ++i) {
       const StagedLink& s = links_[static_cast<std::size_t>(i)];
-    std::vector<exodyn::Link> links;  // added at once: O(n) (Model::addLinks)
-    links.reserve(links_.size());
       cfg_.joints.setJoint(i, s.joint);
       cfg_.joints_given |= s.joint_given;
     }
     // The actuators `exosim inverse` solves for, in exosim run's column order.
     using A = exodyn::MotionActuator;
-    cfg_.model.addLinks(links);
     for (int i = 0; i < n; ++i) {
       const StagedLink& s = links_[static_cast<std::size_t>(i)];
       if (s.torque_declared[0]) cfg_.actuators.push_back({A::Kind::TorquePhi, i, 0});

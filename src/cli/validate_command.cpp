@@ -374,6 +374,10 @@ CommandAction addValidateCommand(CLI::App& app) {
   addConfigArgs(*cmd, args->config, ConfigArgsOptions{true, true});
   cmd->add_option("--format", args->format, "text (default) or json")
       ->check(CLI::IsMember({"text", "json"}));
+  cmd->add_option("--max-output", args->max_output,
+                  "warn when exosim run's trajectory (CSV) is estimated larger than SIZE, as run "
+                  "--max-output (default 2G)")
+      ->type_name("SIZE");
   cmd->footer(
       "On a good config: the summary on stdout, warnings (e.g. a dt_out that cannot resolve the "
       "fastest axial oscillation) on stderr, exit code 0. On a bad one: every error on stderr, "
@@ -383,7 +387,3 @@ CommandAction addValidateCommand(CLI::App& app) {
 }
 
 }  // namespace exosim
-  cmd->add_option("--max-output", args->max_output,
-                  "warn when exosim run's trajectory (CSV) is estimated larger than SIZE, as run "
-                  "--max-output (default 2G)")
-      ->type_name("SIZE");
