@@ -42,6 +42,19 @@ def fail(msg):
     sys.exit("check_robust %s: %s" % (CASE, msg))
 
 
+# An exosim built with AddressSanitizer (tools/ci/sanitize.sh) reserves terabytes of address
+# space for its shadow memory at start, so it cannot run under an address-space cap
+# (RLIMIT_AS), and its allocator's own memory hides a bound on the max RSS: those checks are
+# the Release build's (the README's test command); the rest of each case runs here too.
+with open(EXOSIM, "rb") as _f:
+    SANITIZED = b"AddressSanitizer" in _f.read()
+
+
+def skip(msg):
+    print("check_robust %s: skipped: %s" % (CASE, msg))
+    sys.exit(77)
+
+
 def run(args, stdin=None, preexec_fn=None, timeout=120):
     p = subprocess.run([EXOSIM] + args, input=stdin, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
                        preexec_fn=preexec_fn, timeout=timeout)
@@ -229,6 +242,8 @@ elif CASE == "binary":
         fail("/dev/urandom: exit %d: %r" % (rc, err[-300:]))
 
 elif CASE == "out_of_memory":
+    if SANITIZED:
+        skip("exosim is built with AddressSanitizer, which cannot start under a memory cap")
     cfg = write("m.yaml", chain(10000))
     rc, out, err, _ = run(["eval", cfg, "--mass-matrix"], preexec_fn=cap_memory(1 << 30))
     expect(rc, 5, err, "exosim: out of memory")
@@ -241,7 +256,7 @@ elif CASE == "large":
         for sub in ("validate", "eval"):
             t0 = time.monotonic()
             rc, out, err, _ = run([sub, cfg, "--format", "json"] if sub == "validate" else [sub, cfg],
-                                  preexec_fn=cap_memory(cap) if cap else None)
+                                  preexec_fn=cap_memory(cap) if cap and not SANITIZED else None)
             wall = time.monotonic() - t0
             expect(rc, 0, err)
             print("check_robust large: %s of %d links: %.2f s" % (sub, n, wall))
@@ -348,8 +363,10 @@ elif CASE in ("sto_two_sigints", "sto_streamed"):
         rss_mb = resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss / 1024.0
         size_mb = os.path.getsize(out) / 1e6
         print("check_robust sto_streamed: %.0f MB written, max RSS %.0f MB" % (size_mb, rss_mb))
-        if size_mb < 40 or rss_mb > 0.4 * size_mb:
+        if size_mb < 40 or (rss_mb > 0.4 * size_mb and not SANITIZED):
             fail("%.0f MB written with a max RSS of %.0f MB" % (size_mb, rss_mb))
+        if SANITIZED:
+            print("check_robust sto_streamed: the max RSS is not bounded under AddressSanitizer")
         with open(out) as f:
             head = [next(f) for _ in range(3)]
         if head[2] != "nRows=200001\n":

@@ -12,6 +12,6 @@ if(DEFINED EXOSIM_TEST_PYTHON)
     add_test(NAME robust.${case}
       COMMAND ${EXOSIM_TEST_PYTHON} ${CMAKE_CURRENT_LIST_DIR}/check_robust.py $<TARGET_FILE:exosim>
               ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/robust_work/${case} ${case})
-    set_tests_properties(robust.${case} PROPERTIES LABELS robust TIMEOUT 120)
+    set_tests_properties(robust.${case} PROPERTIES LABELS robust TIMEOUT 120 SKIP_RETURN_CODE 77)
   endforeach()
 endif()
