@@ -180,11 +180,11 @@ std::vector<std::unique_ptr<RunOutput>> runBatch(const std::vector<BatchItem>& i
   return out;
 }
 
-const char* methodName(SimulationOptions::Method m) { return m == SimulationOptions::Method::BDF ? "bdf" : "adams"; }
+const char* methodName(SimulationOptions::Method m) { return exodyn::sim::integrationMethodName(m); }
 SimulationOptions::Method methodFrom(const std::string& s) {
-  if (s == "bdf" || s == "BDF") return SimulationOptions::Method::BDF;
-  if (s == "adams" || s == "Adams") return SimulationOptions::Method::Adams;
-  throw nb::value_error(("method must be 'bdf' or 'adams', found '" + s + "'").c_str());
+  SimulationOptions::Method m = SimulationOptions::Method::BDF;
+  if (exodyn::sim::integrationMethodFromName(s, &m)) return m;
+  throw nb::value_error(("method must be 'bdf', 'adams', 'erk' or 'auto', found '" + s + "'").c_str());
 }
 
 const char* signalKind(const Signal& s) {
@@ -322,7 +322,8 @@ void bindSimulation(nb::module_& m) {
 
   nb::enum_<LengthMode>(m, "LengthMode", "How a link's length evolves (docs/simulation.md section 2.1).")
       .value("ELASTIC", LengthMode::Elastic, "a degree of freedom with the spring, damper and axial_force")
-      .value("PRESCRIBED", LengthMode::Prescribed, "l = l0 + delta_length(t), imposed");
+      .value("PRESCRIBED", LengthMode::Prescribed, "l = l0 + delta_length(t), imposed")
+      .value("RIGID", LengthMode::Rigid, "l = l0: no length coordinate, no spring (as PRESCRIBED with delta 0, faster)");
 
   const LinkInputs di;
   nb::class_<LinkInputs>(m, "LinkInputs", "Everything applied to one link during a simulation.")
@@ -351,7 +352,7 @@ void bindSimulation(nb::module_& m) {
                                 "What a run is asked (docs/simulation.md section 5; exosim's simulation: block).")
       .def(
           "__init__",
-          [](SimulationOptions* self, double t_start, double t_end, double dt_out, const std::string& method,
+          [](SimulationOptions* self, double t_start, double t_end, double dt_out, const std::string& method, int order,
              double rtol, double atol, std::vector<double> atol_vector, double max_step, long max_steps,
              double cos_psi_margin, double length_margin) {
             new (self) SimulationOptions();
@@ -359,6 +360,9 @@ void bindSimulation(nb::module_& m) {
             self->t_end = t_end;
             self->dt_out = dt_out;
             self->method = methodFrom(method);
+            if (!exodyn::sim::erkOrderValid(order))
+              throw nb::value_error(("order must be 5 or 8, found " + std::to_string(order)).c_str());
+            self->order = order;
             self->rtol = rtol;
             self->atol = atol;
             self->atol_vector = std::move(atol_vector);
@@ -368,7 +372,7 @@ void bindSimulation(nb::module_& m) {
             self->length_margin = length_margin;
           },
           nb::kw_only(), nb::arg("t_start") = dopt.t_start, nb::arg("t_end") = dopt.t_end,
-          nb::arg("dt_out") = dopt.dt_out, nb::arg("method") = methodName(dopt.method), nb::arg("rtol") = dopt.rtol,
+          nb::arg("dt_out") = dopt.dt_out, nb::arg("method") = methodName(dopt.method), nb::arg("order") = dopt.order, nb::arg("rtol") = dopt.rtol,
           nb::arg("atol") = dopt.atol, nb::arg("atol_vector") = dopt.atol_vector, nb::arg("max_step") = dopt.max_step,
           nb::arg("max_steps") = dopt.max_steps, nb::arg("cos_psi_margin") = dopt.cos_psi_margin,
           nb::arg("length_margin") = dopt.length_margin)
@@ -377,7 +381,16 @@ void bindSimulation(nb::module_& m) {
       .def_rw("dt_out", &SimulationOptions::dt_out, "output sample period [s]")
       .def_prop_rw(
           "method", [](const SimulationOptions& o) { return methodName(o.method); },
-          [](SimulationOptions& o, const std::string& s) { o.method = methodFrom(s); }, "'bdf' or 'adams'")
+          [](SimulationOptions& o, const std::string& s) { o.method = methodFrom(s); },
+          "'bdf', 'adams', 'erk' (ARKODE's explicit Runge-Kutta, of `order`) or 'auto' (docs/simulation.md section 5)")
+      .def_prop_rw(
+          "order", [](const SimulationOptions& o) { return o.order; },
+          [](SimulationOptions& o, int k) {
+            if (!exodyn::sim::erkOrderValid(k))
+              throw nb::value_error(("order must be 5 or 8, found " + std::to_string(k)).c_str());
+            o.order = k;
+          },
+          "method 'erk': 5 (Dormand-Prince 5(4)) or 8 (Fehlberg 8(7))")
       .def_rw("rtol", &SimulationOptions::rtol)
       .def_rw("atol", &SimulationOptions::atol, "scalar absolute tolerance")
       .def_rw("atol_vector", &SimulationOptions::atol_vector, "per state component; overrides atol if not empty")

@@ -90,8 +90,7 @@ void readSimulationBlock(ReadContext& ctx, const MapReader& root, Config& cfg, A
   if (m.has("method")) {
     const auto c = readChoice(ctx, m.value("method"), m.path("method"), m.valueMark("method"),
                               {"bdf", "adams", "erk", "auto"});
-    if (c)
-      sim.method = *c == "adams" ? Method::Adams : *c == "erk" ? Method::ERK : *c == "auto" ? Method::Auto : Method::BDF;
+    if (c) exodyn::sim::integrationMethodFromName(*c, &sim.method);
   }
   if (m.has("order")) {
     const auto v = readFiniteNumber(ctx, m, "order", "");

@@ -182,3 +182,35 @@ def test_signals():
     li = exodyn.LinkInputs(torque_phi=2.0, axial_force=s)
     assert li.torque_phi.kind == "signal" and li.torque_phi.signal(0.0) == 2.0
     assert li.axial_force.kind == "sine" and li.length_mode == exodyn.LengthMode.ELASTIC
+
+
+def test_methods_and_rigid_links():
+    """The methods by name (erk of order 5 or 8, auto), the RIGID length mode against
+    PRESCRIBED with delta = 0 (the same motion, a different solve: docs/simulation.md)."""
+    model = exodyn.Model([exodyn.Link(name="a", mass=1.0, inertia=0.02, rest_length=0.5),
+                          exodyn.Link(name="b", mass=0.7, inertia=0.01, rest_length=0.4)])
+    q0 = np.array([0.0, 0.3, -0.8, -1.1, 0.5, 0.4])
+    qd0 = np.array([1.0, -0.5, 0.2, 0.0, 0.0, 0.0])
+    for name in ("bdf", "adams", "erk", "auto"):
+        assert exodyn.SimulationOptions(method=name).method == name
+    o = exodyn.SimulationOptions(method="erk", order=8)
+    assert o.order == 8
+    with pytest.raises(ValueError, match="'erk' or 'auto', found 'rk4'"):
+        exodyn.SimulationOptions(method="rk4")
+    with pytest.raises(ValueError, match="order must be 5 or 8, found 6"):
+        o.order = 6
+    runs = {}
+    for mode in ("RIGID", "PRESCRIBED"):
+        inputs = [exodyn.LinkInputs(length_mode=getattr(exodyn.LengthMode, mode)) for _ in range(2)]
+        for method in ("bdf", "erk"):
+            opts = exodyn.SimulationOptions(t_end=0.5, dt_out=0.05, method=method, order=8, rtol=1e-11, atol=1e-12)
+            runs[mode, method] = exodyn.simulate(model, q0, qd0, inputs, opts).trajectory
+    ref = runs["PRESCRIBED", "bdf"]
+    for key, tr in runs.items():
+        assert tr.rows == ref.rows == 11, key
+        for c in ("phi_1", "psi_1", "phi_2", "psi_2", "F_1", "F_2"):
+            np.testing.assert_allclose(tr[c], ref[c], rtol=1e-7, atol=1e-7, err_msg=str((key, c)))
+        np.testing.assert_allclose(tr["l_2"], 0.4, rtol=0, atol=1e-15)
+    # no stretch, no spring: the rigid links' energy is conserved
+    e = runs["RIGID", "erk"]["E"]
+    assert np.abs(e - e[0]).max() < 1e-8 * (1 + np.abs(e).max())

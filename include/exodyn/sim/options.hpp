@@ -130,6 +130,19 @@ inline const char* integrationMethodName(SimulationOptions::Method m) {
   }
 }
 
+/// The method of a name of integrationMethodName ("bdf", "adams", "erk", "auto"); false
+/// (and `*m` untouched) for any other name. exosim's `method:` key and Python's
+/// SimulationOptions.method both read names through it.
+inline bool integrationMethodFromName(const std::string& name, SimulationOptions::Method* m) {
+  for (SimulationOptions::Method c : {SimulationOptions::Method::BDF, SimulationOptions::Method::Adams,
+                                      SimulationOptions::Method::ERK, SimulationOptions::Method::Auto})
+    if (name == integrationMethodName(c)) {
+      *m = c;
+      return true;
+    }
+  return false;
+}
+
 /// `method: auto`'s thresholds (docs/simulation.md §5.2, measured): an axial mode faster
 /// than kAutoStiffOmega [rad/s] makes a run stiff, unless rtol is below kAutoTightRtol.
 constexpr double kAutoStiffOmega = 20.0;
