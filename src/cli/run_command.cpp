@@ -14,7 +14,6 @@
 #include <string>
 #include <vector>
 
-#include <sys/ioctl.h>
 #include <sys/stat.h>
 #include <sys/statvfs.h>
 #include <unistd.h>
@@ -31,6 +30,7 @@
 #include "output_formats.hpp"
 #include "run_core.hpp"
 #include "signals.hpp"
+#include "terminal_line.hpp"
 #include "eval.hpp"
 
 namespace exosim {
@@ -67,35 +67,18 @@ class ProgressLine {
     char line[160];
     const int len = std::snprintf(line, sizeof line, "exosim run: t = %.6g / %.6g s  %5.1f%%  %.3g s/s  %s",
                                   t, t_end_, 100.0 * t / t_end_, rate, eta);
-    if (len <= 0) return;
-    std::size_t width = std::min<std::size_t>(static_cast<std::size_t>(len), sizeof line - 1);
-    // Never wider than the terminal: a wrapped line could not be redrawn with '\r'.
-    struct winsize ws {};
-    if (::ioctl(2, TIOCGWINSZ, &ws) == 0 && ws.ws_col > 1) width = std::min<std::size_t>(width, ws.ws_col - 1u);
-    std::string text = "\r";
-    text.append(line, width);
-    // Blank out the rest of a longer previous line.
-    if (text.size() - 1 < shown_) text.append(shown_ - (text.size() - 1), ' ');
-    shown_ = text.size() - 1;
-    std::fwrite(text.data(), 1, text.size(), stderr);
-    std::fflush(stderr);
+    line_.draw(line, len, sizeof line);
   }
 
   /// Erases the line (before any message, and at the end), leaving the cursor at column 0.
-  void clear() {
-    if (!enabled_ || shown_ == 0) return;
-    const std::string text = "\r" + std::string(shown_, ' ') + "\r";
-    std::fwrite(text.data(), 1, text.size(), stderr);
-    std::fflush(stderr);
-    shown_ = 0;
-  }
+  void clear() { line_.clear(); }
 
  private:
   using Clock = std::chrono::steady_clock;
   bool enabled_;
   double t_end_;
   Clock::time_point start_ = Clock::now(), last_ = start_;
-  std::size_t shown_ = 0;  ///< the length of the line on screen (0: none)
+  TerminalLine line_;
 };
 
 // ---- the command -----------------------------------------------------------------------

@@ -12,7 +12,6 @@
 #include <string>
 #include <vector>
 
-#include <sys/ioctl.h>
 #include <unistd.h>
 
 #include "commands.hpp"
@@ -22,6 +21,7 @@
 #include "output_file.hpp"
 #include "sweep_run.hpp"
 #include "sweep_study.hpp"
+#include "terminal_line.hpp"
 
 namespace exosim {
 
@@ -85,7 +85,7 @@ class SweepProgressLine {
   void update(const SweepProgress& p) {
     if (!enabled_) return;
     const auto now = Clock::now();
-    if (p.done < p.total && shown_ > 0 && now - last_ < std::chrono::milliseconds(100)) return;
+    if (p.done < p.total && line_.shown() && now - last_ < std::chrono::milliseconds(100)) return;
     last_ = now;
     const double wall = std::chrono::duration<double>(now - start_).count();
     const double rate = wall > 0 ? static_cast<double>(p.done) / wall : 0.0;
@@ -93,30 +93,15 @@ class SweepProgressLine {
     char line[200];
     const int len = std::snprintf(line, sizeof line, "exosim sweep: %ld / %ld runs  %ld failed  %.3g runs/s  ETA %s",
                                   p.done, p.total, p.failed, rate, eta.c_str());
-    if (len <= 0) return;
-    std::size_t width = std::min<std::size_t>(static_cast<std::size_t>(len), sizeof line - 1);
-    struct winsize ws {};
-    if (::ioctl(2, TIOCGWINSZ, &ws) == 0 && ws.ws_col > 1) width = std::min<std::size_t>(width, ws.ws_col - 1u);
-    std::string text = "\r";
-    text.append(line, width);
-    if (text.size() - 1 < shown_) text.append(shown_ - (text.size() - 1), ' ');
-    shown_ = text.size() - 1;
-    std::fwrite(text.data(), 1, text.size(), stderr);
-    std::fflush(stderr);
+    line_.draw(line, len, sizeof line);
   }
-  void clear() {
-    if (!enabled_ || shown_ == 0) return;
-    const std::string text = "\r" + std::string(shown_, ' ') + "\r";
-    std::fwrite(text.data(), 1, text.size(), stderr);
-    std::fflush(stderr);
-    shown_ = 0;
-  }
+  void clear() { line_.clear(); }
 
  private:
   using Clock = std::chrono::steady_clock;
   bool enabled_;
   Clock::time_point start_ = Clock::now(), last_ = start_;
-  std::size_t shown_ = 0;
+  TerminalLine line_;
 };
 
 // ---- the command ----------------------------------------------------------------------------
