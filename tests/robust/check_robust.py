@@ -300,9 +300,17 @@ elif CASE == "sigint_writing":
         if p.returncode == -signal.SIGINT and not err and text == old:
             early += 1  # before exosim's first instruction (the system loading it): nothing done
         elif p.returncode == 130:
-            if text != old or "interrupted by SIGINT" not in err:
-                fail("try %d: interrupted, but the file changed or no message (%r)" % (k, err))
-            old_seen += 1
+            # Interrupted: the old file, or (the signal came after the rename into place, before
+            # the exit) the new one whole; never a torn file, and always the message.
+            if "interrupted by SIGINT" not in err:
+                fail("try %d: exit 130 without the message (%r)" % (k, err))
+            if text == old:
+                old_seen += 1
+            elif text.startswith("# A starter config") and text.endswith("\n"):
+                new_seen += 1
+            else:
+                fail("try %d: interrupted, and the file is neither the old one nor the new one whole"
+                     % k)
         elif p.returncode == 0:
             if not text.startswith("# A starter config") or not text.endswith("\n"):
                 fail("try %d: a torn file" % k)
