@@ -72,13 +72,17 @@ bool OutputFile::open(const std::string& path, std::string* error) {
   std::string pattern = dir + "." + base + ".XXXXXX";
   std::vector<char> buf(pattern.begin(), pattern.end());
   buf.push_back('\0');
-  const int fd = ::mkstemp(buf.data());
-  if (fd < 0) {
-    *error = describeError(errno);
-    return false;
+  int fd;
+  {
+    BlockSignals hold;  // a signal between mkstemp and registerTemporary would leave the file
+    fd = ::mkstemp(buf.data());
+    if (fd < 0) {
+      *error = describeError(errno);
+      return false;
+    }
+    temp_ = buf.data();
+    slot_ = registerTemporary(temp_);
   }
-  temp_ = buf.data();
-  slot_ = registerTemporary(temp_);
   // mkstemp creates the file 0600; give it the mode of the file it replaces, or the mode
   // a plain creat() would give a new file.
   if (replaces) {
@@ -202,12 +206,16 @@ bool Spool::open(const std::string& output_path, std::string* error) {
   std::string pattern = dir + "/.exosim-rows.XXXXXX";
   std::vector<char> buf(pattern.begin(), pattern.end());
   buf.push_back('\0');
-  const int fd = ::mkstemp(buf.data());
-  if (fd < 0) {
-    *error = "cannot write " + what_ + ": its scratch file in '" + dir + "': " + std::strerror(errno);
-    return false;
+  int fd;
+  {
+    BlockSignals hold;  // no signal between mkstemp and unlink: the file is never left behind
+    fd = ::mkstemp(buf.data());
+    if (fd < 0) {
+      *error = "cannot write " + what_ + ": its scratch file in '" + dir + "': " + std::strerror(errno);
+      return false;
+    }
+    ::unlink(buf.data());  // nothing to remove later, whatever ends exosim
   }
-  ::unlink(buf.data());  // nothing to remove later, whatever ends exosim
   file_ = ::fdopen(fd, "w+b");
   if (!file_) {
     *error = "cannot write " + what_ + ": its scratch file in '" + dir + "': " + std::strerror(errno);

@@ -1,5 +1,6 @@
 #include "signals.hpp"
 
+#include <pthread.h>
 #include <unistd.h>
 
 #include <cstring>
@@ -62,6 +63,15 @@ DeferSignals::DeferSignals() {
   g_defer = 1;
 }
 DeferSignals::~DeferSignals() { g_defer = 0; }
+
+BlockSignals::BlockSignals() {
+  sigset_t set;
+  sigemptyset(&set);
+  sigaddset(&set, SIGINT);
+  sigaddset(&set, SIGTERM);
+  pthread_sigmask(SIG_BLOCK, &set, &old_);
+}
+BlockSignals::~BlockSignals() { pthread_sigmask(SIG_SETMASK, &old_, nullptr); }
 
 int registerTemporary(const std::string& path) {
   if (path.empty() || path.size() + 1 > kPathMax) return -1;

@@ -35,6 +35,20 @@ class DeferSignals {
   DeferSignals& operator=(const DeferSignals&) = delete;
 };
 
+/// While alive, SIGINT and SIGTERM are blocked (held pending, delivered when it ends): for the
+/// few instructions between creating a temporary file and registering it (or unlinking it),
+/// so that no signal can come in between and leave the file behind.
+class BlockSignals {
+ public:
+  BlockSignals();
+  ~BlockSignals();
+  BlockSignals(const BlockSignals&) = delete;
+  BlockSignals& operator=(const BlockSignals&) = delete;
+
+ private:
+  sigset_t old_;
+};
+
 /// A temporary file the handler removes before exiting: a slot (or -1 when all slots are
 /// taken or the name is too long: then the file may be left behind on a signal).
 int registerTemporary(const std::string& path);
