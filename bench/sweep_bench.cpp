@@ -6,10 +6,13 @@
 //   throughput  a study of N (200) three-link runs (examples/three_link.yaml, 3 s each) with
 //               exosim sweep's engine on 1 and on 2 threads, alternately, R (3) rounds: the best
 //               wall time of each and their ratio (target >= 1.8 on 2 free cores)
-//   overhead    the same N runs simulated directly (configs loaded beforehand, makeSimulator,
-//               simulateRows) against the whole sweep on one thread (expansion, a config loaded
-//               per run with its overrides, metrics, the journal, the table): the extra time per
-//               run as a share of the run time (target <= 5 %)
+//   overhead    the whole sweep on one thread (expansion, each run's config made from the parsed
+//               base config and its overrides, metrics, the journal, the table) against the same
+//               N runs done directly, in the same rounds: (a) simulated only (configs loaded
+//               beforehand, makeSimulator, simulateRows): the sweep's extra time per run as a share
+//               of the simulation, the measure (target <= 5 %); and (b) as N times
+//               `exosim run --set ...` would do them (each config parsed from its text with its
+//               overrides, then simulated), in wall and CPU time
 //   memory      a study of M (10,000) one-link runs in a child process on 2 threads, and one of
 //               M/10: their peak RSS (getrusage), which stays bounded (a row is ~0.3 kB)
 // --brief: N = 20, R = 1, M = 200 (the CTest test bench.exodyn_bench_sweep).
@@ -162,17 +165,35 @@ int main(int argc, char** argv) {
     if (!c) die("a config was refused");
     configs.push_back(std::move(*c));
   }
+  std::string base_text, error;
+  if (!exosim::readTextFile(l.runner.study().config, &base_text, &error)) die(error);
+  auto simulate = [](const exosim::Config& c) {
+    exodyn::sim::Simulator sim = exosim::makeSimulator(c);
+    const auto res = exosim::simulateRows(sim, c.q, c.qd, [](const std::vector<double>&, double) { return true; });
+    if (!res.ok()) die("a direct run failed: " + res.message);
+  };
   double best1 = 1e300, best2 = 1e300, bestDirect = 1e300, cpu1 = 0, cpu2 = 0, cpuDirect = 1e300, cpuJ1 = 1e300;
+  double bestRun = 1e300, cpuRun = 1e300;
   for (int r = 0; r < rounds; ++r) {
+    const auto round0 = Clock::now();
     auto t0 = Clock::now();
     double c0 = cpuSeconds();
-    for (const exosim::Config& c : configs) {
-      exodyn::sim::Simulator sim = exosim::makeSimulator(c);
-      const auto res = exosim::simulateRows(sim, c.q, c.qd, [](const std::vector<double>&, double) { return true; });
-      if (!res.ok()) die("a direct run failed: " + res.message);
-    }
+    for (const exosim::Config& c : configs) simulate(c);
     bestDirect = std::min(bestDirect, seconds(t0));
     cpuDirect = std::min(cpuDirect, cpuSeconds() - c0);
+    // As exosim run --set would: each config parsed from the text with its overrides.
+    t0 = Clock::now();
+    c0 = cpuSeconds();
+    for (const exosim::DesignPoint& p : l.points) {
+      exosim::LoadOptions o;
+      o.overrides = exosim::pointOverrides(l.runner.study(), p);
+      const exosim::LoadResult c = exosim::loadConfig(base_text, l.runner.study().config, o);
+      if (!c.ok()) die("a config was refused");
+      simulate(*c.config);
+    }
+    const double tRun = seconds(t0);
+    bestRun = std::min(bestRun, tRun);
+    cpuRun = std::min(cpuRun, cpuSeconds() - c0);
     c0 = cpuSeconds();
     const double t1 = sweepOnce(l, dir + "/out", 1);
     cpuJ1 = std::min(cpuJ1, cpuSeconds() - c0);
@@ -186,7 +207,8 @@ int main(int argc, char** argv) {
       best2 = t2;
       cpu2 = cpuSeconds() - c0;
     }
-    std::printf("  round %d: direct %.3f s, sweep -j1 %.3f s, sweep -j2 %.3f s\n", r + 1, seconds(t0) - t1 - t2, t1, t2);
+    std::printf("  round %d: direct %.3f s, as exosim run %.3f s, sweep -j1 %.3f s, sweep -j2 %.3f s\n", r + 1,
+                seconds(round0) - tRun - t1 - t2, tRun, t1, t2);
   }
   std::printf("throughput: -j1 %.3f s (CPU %.3f s), -j2 %.3f s (CPU %.3f s): speed-up %.2fx (target >= 1.8)\n",
               best1, cpu1, best2, cpu2, best1 / best2);
@@ -196,10 +218,15 @@ int main(int argc, char** argv) {
   const double overhead = (best1 - bestDirect) / static_cast<double>(runs);
   const double cpu_per_run = cpuDirect / static_cast<double>(runs);
   const double cpu_overhead = (cpuJ1 - cpuDirect) / static_cast<double>(runs);
-  std::printf("overhead: direct %.3f s (%.3f ms a run), sweep -j1 %.3f s: %.3f ms a run, %.2f %% of the run time; "
-              "CPU time: direct %.3f s, sweep -j1 %.3f s: %.3f ms a run, %.2f %% (target <= 5 %%)\n",
+  std::printf("overhead (a) against the simulation: direct %.3f s (%.3f ms a run), sweep -j1 %.3f s: %.3f ms a run, "
+              "%.2f %% of the run time; CPU time: direct %.3f s, sweep -j1 %.3f s: %.3f ms a run, %.2f %% (target <= 5 %%)\n",
               bestDirect, 1e3 * per_run, best1, 1e3 * overhead, 100 * overhead / per_run, cpuDirect, cpuJ1,
               1e3 * cpu_overhead, 100 * cpu_overhead / cpu_per_run);
+  const double run_per_run = bestRun / static_cast<double>(runs), cpu_run_per_run = cpuRun / static_cast<double>(runs);
+  std::printf("overhead (b) against exosim run --set: %.3f s (%.3f ms a run; CPU %.3f s), sweep -j1: %+.3f ms a run, "
+              "%+.2f %%; CPU time %+.3f ms a run, %+.2f %%\n",
+              bestRun, 1e3 * run_per_run, cpuRun, 1e3 * (best1 - bestRun) / runs, 100 * (best1 - bestRun) / bestRun,
+              1e3 * (cpuJ1 - cpuRun) / runs, 100 * (cpuJ1 - cpuRun) / cpuRun);
 
   const ChildResult small = spawnMemory(argv[0], dir, memory / 10), big = spawnMemory(argv[0], dir, memory);
   if (big.done != memory) die("the memory study recorded " + std::to_string(big.done) + " of " + std::to_string(memory));

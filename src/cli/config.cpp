@@ -8,6 +8,7 @@
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
+#include <mutex>
 
 #include <exodyn/names.hpp>
 #include <exodyn/sim/options.hpp>
@@ -100,54 +101,108 @@ std::string directoryOf(const std::string& path) {
 
 }  // namespace
 
-LoadResult loadConfig(const std::string& text, const std::string& source, const LoadOptions& options) {
-  LoadResult res{std::nullopt, Diagnostics(source)};
-  Config cfg;
-  cfg.source = source;
-  ReadContext ctx{res.diagnostics, cfg.marks};
-  YAML::Node doc;
+/// What parsing a config's text gives (ParsedConfig): the tree, with the messages so far.
+struct ParsedConfig::Parsed {
+  std::string source;
+  Diagnostics diagnostics;  ///< of the text and its merge keys
+  bool readable = false;    ///< a non-empty YAML document: the loader reads `doc`
+  YAML::Node doc;           ///< merge keys resolved
+  /// For loads with --set: `doc` with each shared value given a place of its own (made on
+  /// first use), and what that reported.
+  mutable std::once_flag unshare_once;
+  mutable YAML::Node unshared;
+  mutable Diagnostics unshare_diagnostics;
+  bool owned = false;  ///< loadConfig(text, ...)'s own: its trees may be changed in place
+  std::string base_dir;  ///< LoadOptions::base_dir's default: the directory of `source`
+  const YAML::Node& withOverrides() const {
+    std::call_once(unshare_once, [this]() {
+      unshared = owned ? doc : deepCopy(doc);
+      unshareAliases(unshared, unshare_diagnostics);
+    });
+    return unshared;
+  }
+};
+
+namespace {
+
+std::shared_ptr<ParsedConfig::Parsed> parseConfig(const std::string& text, const std::string& source) {
+  auto p = std::make_shared<ParsedConfig::Parsed>();
+  p->source = source;
+  p->diagnostics = Diagnostics(source);
+  p->unshare_diagnostics = Diagnostics(source);
+  p->base_dir = directoryOf(source == "<stdin>" ? "" : source);
+  Diagnostics& diag = p->diagnostics;
   if (const std::string why = notYamlText(text); !why.empty()) {
-    res.diagnostics.error(textMark(text, why), "", "not a YAML text file: " + why.substr(why.find(':') + 2));
-    return res;
+    diag.error(textMark(text, why), "", "not a YAML text file: " + why.substr(why.find(':') + 2));
+    return p;
   }
   try {
     bool stuck = false;
     const std::vector<YAML::Mark> starts = documentStarts(text, &stuck);
     if (stuck) {
-      res.diagnostics.error(markOf(starts[0]), "",
-                            "syntax error: unexpected text (a stray ','? commas separate items "
-                            "only inside [...] and {...})");
-      return res;
+      diag.error(markOf(starts[0]), "",
+                 "syntax error: unexpected text (a stray ','? commas separate items "
+                 "only inside [...] and {...})");
+      return p;
     }
     if (starts.size() > 1)
-      res.diagnostics.error(markOf(starts[1]), "",
-                            "the file holds more than one YAML document; a config is one "
-                            "(remove the '---' separators)");
-    doc = YAML::Load(text);  // the first document
+      diag.error(markOf(starts[1]), "",
+                 "the file holds more than one YAML document; a config is one "
+                 "(remove the '---' separators)");
+    p->doc = YAML::Load(text);  // the first document
   } catch (const YAML::Exception& e) {
-    res.diagnostics.error(markOf(e.mark), "", "syntax error: " + e.msg + tabHint(text, e.mark));
-    return res;
+    diag.error(markOf(e.mark), "", "syntax error: " + e.msg + tabHint(text, e.mark));
+    return p;
   }
-  if (!doc.IsDefined() || doc.IsNull()) {
-    if (res.diagnostics.empty())
-      res.diagnostics.error({1, 1}, "", "the config is empty; it needs at least a list of 'links'");
-    return res;
+  if (!p->doc.IsDefined() || p->doc.IsNull()) {
+    if (diag.empty()) diag.error({1, 1}, "", "the config is empty; it needs at least a list of 'links'");
+    return p;
   }
-  const std::string base_dir =
-      !options.base_dir.empty() ? options.base_dir : directoryOf(source == "<stdin>" ? "" : source);
   // Merge keys first, so that a --set applies to the merged maps (links[1].mass of a link
-  // that merges it); then each shared value gets a place of its own, so that a --set of
-  // one place (a merged key, an alias) changes that place only.
-  resolveMergeKeys(doc, res.diagnostics);
+  // that merges it); then (withOverrides) each shared value gets a place of its own, so
+  // that a --set of one place (a merged key, an alias) changes that place only.
+  resolveMergeKeys(p->doc, diag);
+  p->readable = true;
+  return p;
+}
+
+LoadResult loadParsed(const ParsedConfig::Parsed& parsed, const LoadOptions& options) {
+  LoadResult res{std::nullopt, parsed.diagnostics};
+  if (!parsed.readable) return res;
+  Config cfg;
+  cfg.source = parsed.source;
+  ReadContext ctx{res.diagnostics, cfg.marks};
+  const std::string& base_dir = !options.base_dir.empty() ? options.base_dir : parsed.base_dir;
   std::vector<Override> overrides;
-  if (!options.overrides.empty()) {
-    unshareAliases(doc, res.diagnostics);
+  if (options.overrides.empty()) {
+    readConfigDocument(ctx, cfg, base_dir, parsed.owned ? parsed.doc : deepCopy(parsed.doc));
+  } else {
+    const YAML::Node& tree = parsed.withOverrides();
+    for (const Diagnostic& d : parsed.unshare_diagnostics.items()) res.diagnostics.items().push_back(d);
+    YAML::Node doc = parsed.owned ? tree : deepCopy(tree);
     overrides = applyOverrides(doc, options.overrides, res.diagnostics);
+    readConfigDocument(ctx, cfg, base_dir, doc);
   }
-  readConfigDocument(ctx, cfg, base_dir, doc);
   relocateOverrides(overrides, res.diagnostics, cfg.marks);
   if (res.diagnostics.empty()) res.config = std::move(cfg);
   return res;
+}
+
+}  // namespace
+
+ParsedConfig::ParsedConfig(const std::string& text, const std::string& source)
+    : parsed_(parseConfig(text, source)) {}
+
+const std::string& ParsedConfig::source() const { return parsed_->source; }
+
+LoadResult loadConfig(const ParsedConfig& parsed, const LoadOptions& options) {
+  return loadParsed(*parsed.parsed_, options);
+}
+
+LoadResult loadConfig(const std::string& text, const std::string& source, const LoadOptions& options) {
+  const std::shared_ptr<ParsedConfig::Parsed> parsed = parseConfig(text, source);
+  parsed->owned = true;  // loaded once: no copies
+  return loadParsed(*parsed, options);
 }
 
 bool readTextFile(const std::string& path, std::string* text, std::string* error, std::size_t max_bytes,

@@ -6,6 +6,7 @@
 
 #include <iosfwd>
 #include <map>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -105,6 +106,26 @@ struct LoadResult {
 /// of `table` signals (their errors are located in them, docs/config.md "Tables").
 LoadResult loadConfig(const std::string& text, const std::string& source,
                       const LoadOptions& options = {});
+
+/// A config's text parsed once: the YAML read, its merge keys resolved and (for loads with
+/// --set) each shared value given a place of its own, with what that reported. Loading it
+/// with options gives exactly what loadConfig(text, source, options) gives, without
+/// parsing the text again: exosim sweep loads its base config once per run, each with the
+/// run's overrides (docs/sweep.md, "Performance"). Immutable and cheap to copy; loads from
+/// one object may run on several threads at once.
+class ParsedConfig {
+ public:
+  ParsedConfig(const std::string& text, const std::string& source);
+  const std::string& source() const;
+  struct Parsed;  ///< config.cpp
+
+ private:
+  friend LoadResult loadConfig(const ParsedConfig& parsed, const LoadOptions& options);
+  std::shared_ptr<const Parsed> parsed_;
+};
+
+/// Loads a parsed config (above); the tree is copied before the overrides change it.
+LoadResult loadConfig(const ParsedConfig& parsed, const LoadOptions& options = {});
 
 /// What `exosim run` needs beyond a loadable config: simulation.t_end. If it is missing,
 /// prints the located error to `err` and returns false (simulation_block.cpp, with the

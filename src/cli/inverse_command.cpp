@@ -31,12 +31,11 @@ int runInverse(const InverseArgs& args) {
   const std::optional<Config> loaded = loadConfigArgs(args.config, &load_rc);
   if (!loaded) return load_rc;
   const Config& cfg = *loaded;
-  for (const std::string& map : args.settings.maps)
-    if (map.find('=') == std::string::npos || map.find('=') == 0 || map.back() == '=') {
-      std::cerr << "exosim: --map expects TARGET=COLUMN or TARGET=-COLUMN (e.g. theta1_2=-knee_angle_r), found '"
-                << map << "'\n";
-      return kExitUsage;
-    }
+  std::string option;
+  if (const std::string why = inverseSettingsError(args.settings, &option); !why.empty()) {
+    std::cerr << "exosim: --" << option << ' ' << why << '\n';
+    return kExitUsage;
+  }
   const std::vector<std::string> outs = {args.output, args.summary, args.report};
   for (std::size_t a = 0; a < outs.size(); ++a)
     for (std::size_t b = a + 1; b < outs.size(); ++b)
@@ -45,11 +44,6 @@ int runInverse(const InverseArgs& args) {
                   << (outs[a] == "-" ? ": give -o FILE to send the summary or report to standard output" : "") << ")\n";
         return kExitUsage;
       }
-  if (args.settings.filter_hz > 0 && (args.settings.filter_order % 2 != 0 || args.settings.filter_order < 2 ||
-                                      args.settings.filter_order > 8)) {
-    std::cerr << "exosim: --filter-order must be even, 2..8, found " << args.settings.filter_order << '\n';
-    return kExitUsage;
-  }
   std::string text, error;
   if (!readTextFile(args.motion, &text, &error)) {
     std::cerr << "exosim: " << error << '\n';
@@ -78,16 +72,7 @@ int runInverse(const InverseArgs& args) {
     std::cerr << "exosim: " << error << '\n';
     return kExitIo;
   }
-  const std::unique_ptr<TrajectoryWriter> writer = makeTrajectoryWriter(*format, r.columns);
-  std::string rows;
-  writer->begin(rows);
-  for (Eigen::Index s = 0; s < r.rows.rows(); ++s) {
-    const Eigen::VectorXd row = r.rows.row(s).transpose();
-    writer->row(row.data(), rows);
-  }
-  std::string tail;
-  writer->end(tail);
-  out.write(writer->headerAtEnd() ? tail + rows : rows + tail);
+  out.write(inverseRowsText(r, *format));
   if (!args.summary.empty()) summary.write(sizingJson(cfg, motion, r, args.settings, args.motion));
   if (!args.report.empty()) report.write(sizingMarkdown(cfg, motion, r, args.settings, args.motion));
   if (out.failed() || summary.failed() || report.failed() || !out.commit(&error) ||

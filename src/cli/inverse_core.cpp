@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <memory>
 
 #include <exodyn/differentiation.hpp>
 #include <exodyn/filter.hpp>
@@ -322,15 +323,40 @@ InverseResult inverseDynamicsOf(const Config& cfg, const PreparedMotion& motion)
   return r;
 }
 
-namespace {
+std::string inverseRowsText(const InverseResult& r, OutputFormat format) {
+  const std::unique_ptr<TrajectoryWriter> writer = makeTrajectoryWriter(format, r.columns);
+  std::string rows;
+  writer->begin(rows);
+  for (Eigen::Index s = 0; s < r.rows.rows(); ++s) {
+    const Eigen::VectorXd row = r.rows.row(s).transpose();
+    writer->row(row.data(), rows);
+  }
+  std::string tail;
+  writer->end(tail);
+  return writer->headerAtEnd() ? tail + rows : rows + tail;
+}
 
-/// The sizing figures of one actuator over samples [a, b].
-struct Sizing {
-  double peak = 0, peak_speed = 0, peak_power = 0, rms = 0, positive_work = 0, negative_work = 0;
-};
+std::string inverseSettingsError(const InverseSettings& settings, std::string* option) {
+  for (const std::string& map : settings.maps)
+    if (map.find('=') == std::string::npos || map.find('=') == 0 || map.back() == '=') {
+      *option = "map";
+      return "expects TARGET=COLUMN or TARGET=-COLUMN (e.g. theta1_2=-knee_angle_r), found '" + map + "'";
+    }
+  if (settings.filter_hz > 0 &&
+      (settings.filter_order % 2 != 0 || settings.filter_order < 2 || settings.filter_order > 8)) {
+    *option = "filter-order";
+    return "must be even, 2..8, found " + std::to_string(settings.filter_order);
+  }
+  if (settings.stencil % 2 == 0 || settings.stencil < 3 || settings.stencil > 15) {
+    *option = "stencil";
+    return "must be odd, 3..15, found " + std::to_string(settings.stencil);
+  }
+  return "";
+}
 
-Sizing sizing(const Eigen::VectorXd& t, const InverseResult& r, int act, Eigen::Index a, Eigen::Index b) {
-  Sizing z;
+ActuatorSizing actuatorSizing(const Eigen::VectorXd& t, const InverseResult& r, int act, Eigen::Index a,
+                              Eigen::Index b) {
+  ActuatorSizing z;
   double sq = 0;
   for (Eigen::Index s = a; s <= b; ++s) {
     z.peak = std::max(z.peak, std::abs(r.effort(s, act)));
@@ -355,6 +381,10 @@ Sizing sizing(const Eigen::VectorXd& t, const InverseResult& r, int act, Eigen::
   return z;
 }
 
+double maxAbs(const Eigen::MatrixXd& x) { return x.size() ? x.cwiseAbs().maxCoeff() : 0.0; }
+
+namespace {
+
 std::string unitOf(const std::string& name) { return name.rfind("F", 0) == 0 ? "N" : "N m"; }
 std::string speedUnitOf(const std::string& name) { return name.rfind("F", 0) == 0 ? "m/s" : "rad/s"; }
 
@@ -378,8 +408,6 @@ std::vector<std::pair<Eigen::Index, Eigen::Index>> cycles(const Eigen::VectorXd&
   return c;
 }
 
-double maxAbs(const Eigen::MatrixXd& x) { return x.size() ? x.cwiseAbs().maxCoeff() : 0.0; }
-
 }  // namespace
 
 std::string sizingJson(const Config& cfg, const PreparedMotion& motion, const InverseResult& r,
@@ -395,7 +423,7 @@ std::string sizingJson(const Config& cfg, const PreparedMotion& motion, const In
   std::string acts = "[";
   for (std::size_t a = 0; a < r.actuators.size(); ++a) {
     const std::string& name = r.actuators[a];
-    auto fig = [&](JsonObject o, const Sizing& z) {
+    auto fig = [&](JsonObject o, const ActuatorSizing& z) {
       return o.add("peak", JsonWriter::number(z.peak))
           .add("peak_speed", JsonWriter::number(z.peak_speed))
           .add("peak_power", JsonWriter::number(z.peak_power))
@@ -406,14 +434,14 @@ std::string sizingJson(const Config& cfg, const PreparedMotion& motion, const In
     JsonObject head;
     head.add("name", JsonWriter::string(name)).add("unit", JsonWriter::string(unitOf(name)))
         .add("speed_unit", JsonWriter::string(speedUnitOf(name)));
-    JsonObject o = fig(head, sizing(motion.t, r, static_cast<int>(a), 0, ns - 1));
+    JsonObject o = fig(head, actuatorSizing(motion.t, r, static_cast<int>(a), 0, ns - 1));
     if (!cyc.empty()) {
       std::string list = "[";
       for (std::size_t k = 0; k < cyc.size(); ++k)
         list += (k ? ", " : "") + fig(JsonObject()
                                           .add("t_start", JsonWriter::number(motion.t[cyc[k].first]))
                                           .add("t_end", JsonWriter::number(motion.t[cyc[k].second])),
-                                      sizing(motion.t, r, static_cast<int>(a), cyc[k].first, cyc[k].second))
+                                      actuatorSizing(motion.t, r, static_cast<int>(a), cyc[k].first, cyc[k].second))
                                       .inlineStr();
       o.add("cycles", list + "]");
     }
@@ -456,7 +484,7 @@ std::string sizingMarkdown(const Config& cfg, const PreparedMotion& motion, cons
   md += "|---|---|---|---|---|---|---|\n";
   for (std::size_t a = 0; a < r.actuators.size(); ++a) {
     const std::string& name = r.actuators[a];
-    const Sizing z = sizing(motion.t, r, static_cast<int>(a), 0, ns - 1);
+    const ActuatorSizing z = actuatorSizing(motion.t, r, static_cast<int>(a), 0, ns - 1);
     md += "| `" + name + "` | " + num(z.peak) + " " + unitOf(name) + " | " + num(z.peak_speed) + " " +
           speedUnitOf(name) + " | " + num(z.peak_power) + " | " + num(z.rms) + " " + unitOf(name) + " | " +
           num(z.positive_work) + " | " + num(z.negative_work) + " |\n";
@@ -471,7 +499,7 @@ std::string sizingMarkdown(const Config& cfg, const PreparedMotion& motion, cons
     for (std::size_t k = 0; k < cyc.size(); ++k) {
       md += "| " + std::to_string(k + 1) + " |";
       for (std::size_t a = 0; a < r.actuators.size(); ++a) {
-        const Sizing z = sizing(motion.t, r, static_cast<int>(a), cyc[k].first, cyc[k].second);
+        const ActuatorSizing z = actuatorSizing(motion.t, r, static_cast<int>(a), cyc[k].first, cyc[k].second);
         md += " " + num(z.positive_work) + " / " + num(z.negative_work) + " |";
       }
       md += "\n";

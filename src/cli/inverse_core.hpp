@@ -11,6 +11,7 @@
 #include "config.hpp"
 #include "diagnostics.hpp"
 #include "motion_file.hpp"
+#include "output_formats.hpp"
 
 namespace exosim {
 
@@ -54,6 +55,27 @@ struct InverseResult {
   Eigen::MatrixXd residual, Q;           ///< samples × 3n
 };
 InverseResult inverseDynamicsOf(const Config& cfg, const PreparedMotion& motion);
+
+/// The per-sample results as the text of a trajectory file in `format` (exosim inverse -o).
+std::string inverseRowsText(const InverseResult& r, OutputFormat format);
+
+/// What is wrong with `settings` beyond their types ("" if nothing): a map that is not
+/// TARGET=COLUMN or TARGET=-COLUMN, an odd filter order or one outside 2..8 (with a filter),
+/// a stencil that is even or outside 3..15; `*option` is then the option's name ("map",
+/// "filter-order", "stencil"). exosim inverse and exosim sweep's `inverse` both check so.
+std::string inverseSettingsError(const InverseSettings& settings, std::string* option);
+
+/// The sizing figures of one actuator over the samples [a, b] of the motion: the summary's
+/// per-actuator figures (docs/config.md, "exosim inverse"), also exosim sweep's inverse
+/// metrics (docs/sweep.md).
+struct ActuatorSizing {
+  double peak = 0, peak_speed = 0, peak_power = 0, rms = 0, positive_work = 0, negative_work = 0;
+};
+ActuatorSizing actuatorSizing(const Eigen::VectorXd& t, const InverseResult& r, int actuator, Eigen::Index a,
+                              Eigen::Index b);
+/// The largest |entry| (0 for an empty matrix): the summary's max_abs_generalized_force (of
+/// r.Q) and max_abs_residual (of r.residual).
+double maxAbs(const Eigen::MatrixXd& x);
 
 /// The actuator-sizing summary as JSON (docs/config.md), and as Markdown (--report).
 std::string sizingJson(const Config& cfg, const PreparedMotion& motion, const InverseResult& r,

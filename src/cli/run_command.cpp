@@ -54,19 +54,10 @@ class ProgressLine {
     last_ = now;
     const double wall = std::chrono::duration<double>(now - start_).count();
     const double rate = wall > 0 ? t / wall : 0.0;
-    char eta[48] = "ETA -";
-    if (rate > 0) {
-      const double left = (t_end_ - t) / rate;
-      if (left < 1e9) {
-        const long long s = static_cast<long long>(left + 0.5);
-        std::snprintf(eta, sizeof eta, "ETA %lld:%02lld:%02lld", s / 3600, s / 60 % 60, s % 60);
-      } else {
-        std::snprintf(eta, sizeof eta, "ETA %.3g h", left / 3600);
-      }
-    }
+    const std::string eta = rate > 0 ? etaText((t_end_ - t) / rate) : "-";
     char line[160];
-    const int len = std::snprintf(line, sizeof line, "exosim run: t = %.6g / %.6g s  %5.1f%%  %.3g s/s  %s",
-                                  t, t_end_, 100.0 * t / t_end_, rate, eta);
+    const int len = std::snprintf(line, sizeof line, "exosim run: t = %.6g / %.6g s  %5.1f%%  %.3g s/s  ETA %s",
+                                  t, t_end_, 100.0 * t / t_end_, rate, eta.c_str());
     line_.draw(line, len, sizeof line);
   }
 

@@ -9,7 +9,8 @@ namespace exosim {
 namespace {
 
 volatile std::sig_atomic_t g_signal = 0;
-volatile std::sig_atomic_t g_defer = 0;
+volatile std::sig_atomic_t g_abort = 0;
+volatile std::sig_atomic_t g_defer = 0;  ///< how many signals only set a flag (0, 1 or 2)
 
 constexpr std::size_t kSlots = 16;
 constexpr std::size_t kPathMax = 4096;
@@ -23,8 +24,12 @@ void say(const char* s) {
 }
 
 extern "C" void onSignal(int sig) {
-  if (g_defer != 0 && g_signal == 0) {
+  if (g_defer >= 1 && g_signal == 0) {
     g_signal = sig;
+    return;
+  }
+  if (g_defer >= 2 && g_abort == 0) {
+    g_abort = sig;
     return;
   }
   for (std::size_t k = 0; k < kSlots; ++k)
@@ -57,11 +62,22 @@ void installSignalHandlers() {
 
 volatile std::sig_atomic_t* signalFlag() { return &g_signal; }
 
-DeferSignals::DeferSignals() {
+volatile std::sig_atomic_t* abortFlag() { return &g_abort; }
+
+DeferSignals::DeferSignals(int count) {
   g_signal = 0;
-  g_defer = 1;
+  g_abort = 0;
+  g_defer = count;
 }
 DeferSignals::~DeferSignals() { g_defer = 0; }
+
+IgnoreSigpipe::IgnoreSigpipe() {
+  struct sigaction ign {};
+  ign.sa_handler = SIG_IGN;
+  sigemptyset(&ign.sa_mask);
+  sigaction(SIGPIPE, &ign, &old_);
+}
+IgnoreSigpipe::~IgnoreSigpipe() { sigaction(SIGPIPE, &old_, nullptr); }
 
 int registerTemporary(const std::string& path) {
   if (path.empty() || path.size() + 1 > kPathMax) return -1;

@@ -4,8 +4,10 @@
 // in any subcommand and at any moment (loading, checking, writing): the handler removes
 // every temporary output file (OutputFile registers them), prints "exosim: interrupted by
 // SIGINT" and exits with 128 + the signal's number. Only while a DeferSignals is alive
-// (exosim run's integration) does the first signal merely set the flag, so that the run
-// stops within a solver step and keeps its rows; a second one ends exosim at once as above.
+// does the first signal merely set a flag: exosim run's integration then stops within a
+// solver step and keeps its rows; a second one ends exosim at once as above. exosim sweep
+// defers two: the first starts no further run, the second stops the running ones (the
+// abort flag), a third ends exosim at once (docs/sweep.md, "Resuming, interrupting").
 // The handler calls only async-signal-safe functions (unlink, write, _exit).
 #pragma once
 
@@ -26,13 +28,29 @@ inline int pendingSignal() { return *signalFlag(); }
 /// "SIGINT", "SIGTERM" or "a signal".
 const char* signalName(int sig);
 
-/// While alive, the first SIGINT/SIGTERM only sets signalFlag() (cleared on construction).
+/// The flag that a second deferred signal sets (DeferSignals(2)): its number, 0 before.
+volatile std::sig_atomic_t* abortFlag();
+
+/// While alive, the first SIGINT/SIGTERM only sets signalFlag(), and with `count` 2 the
+/// second abortFlag() (both cleared on construction); the next one ends exosim at once.
 class DeferSignals {
  public:
-  DeferSignals();
+  explicit DeferSignals(int count = 1);
   ~DeferSignals();
   DeferSignals(const DeferSignals&) = delete;
   DeferSignals& operator=(const DeferSignals&) = delete;
+};
+
+/// While alive, SIGPIPE is ignored (a write to a closed pipe fails with EPIPE instead).
+class IgnoreSigpipe {
+ public:
+  IgnoreSigpipe();
+  ~IgnoreSigpipe();
+  IgnoreSigpipe(const IgnoreSigpipe&) = delete;
+  IgnoreSigpipe& operator=(const IgnoreSigpipe&) = delete;
+
+ private:
+  struct sigaction old_ {};
 };
 
 /// A temporary file the handler removes before exiting: a slot (or -1 when all slots are

@@ -19,6 +19,7 @@
 #include "exit_codes.hpp"
 #include "json.hpp"
 #include "output_file.hpp"
+#include "signals.hpp"
 #include "sweep_run.hpp"
 #include "sweep_study.hpp"
 #include "terminal_line.hpp"
@@ -27,53 +28,7 @@ namespace exosim {
 
 namespace {
 
-// ---- signals: the first SIGINT/SIGTERM starts no further run (the running ones finish and
-// are recorded); the second stops the running ones (not recorded); the third ends exosim at
-// once (the journal is consistent after every row, docs/sweep.md "Interrupting").
-volatile std::sig_atomic_t g_drain = 0, g_abort = 0;
-
-extern "C" void onSweepSignal(int sig) {
-  if (g_abort) ::_exit(128 + sig);
-  if (g_drain) g_abort = 1;
-  else g_drain = sig;
-}
-
-class SweepSignals {
- public:
-  SweepSignals() {
-    g_drain = g_abort = 0;
-    struct sigaction sa {};
-    sa.sa_handler = onSweepSignal;
-    sigemptyset(&sa.sa_mask);
-    sa.sa_flags = SA_RESTART;
-    sigaction(SIGINT, &sa, &old_int_);
-    sigaction(SIGTERM, &sa, &old_term_);
-    struct sigaction ign {};
-    ign.sa_handler = SIG_IGN;
-    sigemptyset(&ign.sa_mask);
-    sigaction(SIGPIPE, &ign, &old_pipe_);
-  }
-  ~SweepSignals() {
-    sigaction(SIGINT, &old_int_, nullptr);
-    sigaction(SIGTERM, &old_term_, nullptr);
-    sigaction(SIGPIPE, &old_pipe_, nullptr);
-  }
-  SweepSignals(const SweepSignals&) = delete;
-  SweepSignals& operator=(const SweepSignals&) = delete;
-
- private:
-  struct sigaction old_int_ {}, old_term_ {}, old_pipe_ {};
-};
-
 // ---- the progress line (docs/sweep.md, "Progress") ----------------------------------------
-
-std::string clockText(double seconds) {
-  if (!(seconds >= 0) || seconds > 1e9) return "-";
-  const long long s = static_cast<long long>(seconds + 0.5);
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%lld:%02lld:%02lld", s / 3600, s / 60 % 60, s % 60);
-  return buf;
-}
 
 class SweepProgressLine {
  public:
@@ -89,7 +44,7 @@ class SweepProgressLine {
     last_ = now;
     const double wall = std::chrono::duration<double>(now - start_).count();
     const double rate = wall > 0 ? static_cast<double>(p.done) / wall : 0.0;
-    const std::string eta = rate > 0 ? clockText(static_cast<double>(p.total - p.done) / rate) : "-";
+    const std::string eta = rate > 0 ? etaText(static_cast<double>(p.total - p.done) / rate) : "-";
     char line[200];
     const int len = std::snprintf(line, sizeof line, "exosim sweep: %ld / %ld runs  %ld failed  %.3g runs/s  ETA %s",
                                   p.done, p.total, p.failed, rate, eta.c_str());
@@ -127,8 +82,6 @@ std::string defaultOutput(const std::string& study) {
   }
   return base + "_sweep";
 }
-
-const char* signalName(int sig) { return sig == SIGTERM ? "SIGTERM" : "SIGINT"; }
 
 int runSweepCommand(const SweepArgs& args) {
   std::string text, error;
@@ -218,7 +171,8 @@ int runSweepCommand(const SweepArgs& args) {
     return kExitOk;
   }
 
-  SweepSignals signals;
+  DeferSignals signals(2);  // the first: no further run; the second: stop the running ones
+  IgnoreSigpipe no_sigpipe;  // a closed stderr pipe must not end the study
   SweepProgressLine line(!args.quiet && ::isatty(2));
   SweepOptions options;
   options.dir = output;
@@ -226,8 +180,8 @@ int runSweepCommand(const SweepArgs& args) {
   options.shard = shard;
   options.resume = args.resume;
   options.save_trajectories = args.save_trajectories;
-  options.drain = &g_drain;
-  options.abort = &g_abort;
+  options.drain = signalFlag();
+  options.abort = abortFlag();
   options.progress = [&](const SweepProgress& p) { line.update(p); };
   const auto start = std::chrono::steady_clock::now();
   const SweepResult res = runSweep(*runner, points, options);
@@ -238,10 +192,10 @@ int runSweepCommand(const SweepArgs& args) {
     return res.exit_code;
   }
   const SweepProgress& p = res.progress;
-  if (res.interrupted && g_drain) {
-    std::cerr << "exosim: interrupted by " << signalName(g_drain) << ": " << p.done << " of " << p.total
+  if (const int sig = pendingSignal(); res.interrupted && sig != 0) {
+    std::cerr << "exosim: interrupted by " << signalName(sig) << ": " << p.done << " of " << p.total
               << " runs recorded; exosim sweep " << args.study << " -o " << output << " --resume continues\n";
-    return 128 + g_drain;
+    return 128 + sig;
   }
   if (!args.quiet) {
     std::cerr << "exosim sweep: " << p.done << " runs in " << shortestDecimal(std::round(wall * 100) / 100) << " s";

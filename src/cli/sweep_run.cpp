@@ -44,7 +44,46 @@ const MetricName kMetricNames[] = {
     {"positive_work", Kind::PositiveWork, 1}, {"negative_work", Kind::NegativeWork, 1}, {"peak_power", Kind::PeakPower, 1},
     {"final", Kind::Final, 2},         {"max", Kind::Max, 2},             {"min", Kind::Min, 2},
     {"peak", Kind::Peak, 2},
+    {"inverse.peak", Kind::InvPeak, 3},              {"inverse.peak_speed", Kind::InvPeakSpeed, 3},
+    {"inverse.peak_power", Kind::InvPeakPower, 3},   {"inverse.rms", Kind::InvRms, 3},
+    {"inverse.positive_work", Kind::InvPositiveWork, 3}, {"inverse.negative_work", Kind::InvNegativeWork, 3},
+    {"inverse.max_abs_residual", Kind::InvMaxResidual, 0},
+    {"inverse.max_abs_generalized_force", Kind::InvMaxGeneralizedForce, 0},
 };
+
+constexpr const char* kInversePrefix = "inverse.";
+bool isInverseMetric(const std::string& name) { return name.rfind(kInversePrefix, 0) == 0; }
+bool isInverseKind(Kind k) { return k >= Kind::InvPeak; }
+
+/// A metric name's entry of kMetricNames and its target ("" for none); nullptr if none fits.
+const MetricName* metricOf(const std::string& m, std::string* target) {
+  for (const MetricName& n : kMetricNames) {
+    const std::string prefix = n.prefix;
+    if (n.target == 0 && m == prefix) {
+      target->clear();
+      return &n;
+    }
+    if (n.target != 0 && m.size() > prefix.size() + 1 && m.compare(0, prefix.size() + 1, prefix + ".") == 0) {
+      *target = m.substr(prefix.size() + 1);
+      return &n;
+    }
+  }
+  return nullptr;
+}
+
+/// The motion file's messages in the study's diagnostics: located in that file, sorted at the
+/// study's `inverse.motion`.
+void addMotionDiagnostics(Diagnostics& diag, const Diagnostics& motion, const StudyInverse& inv) {
+  for (const Diagnostic& d : motion.sorted())
+    diag.errorIn(inv.motion, d.mark, inv.motion_mark, KeyPath::parse(d.path).value_or(KeyPath()), d.message);
+}
+
+/// The motion's messages of one run, one line ("walk.csv:3:1: message; ...").
+std::string motionRefusal(const Diagnostics& motion, const std::string& file) {
+  std::string out;
+  for (const Diagnostic& d : motion.sorted()) out += (out.empty() ? "" : "; ") + formatDiagnostic(file, d);
+  return out;
+}
 
 std::string oneLine(std::string s) {
   for (char& c : s)
@@ -64,10 +103,10 @@ std::string refusal(const Diagnostics& diag) {
   return oneLine(out);
 }
 
-LoadResult loadWith(const std::string& text, const Study& study, std::vector<std::string> overrides) {
+LoadResult loadWith(const ParsedConfig& parsed, std::vector<std::string> overrides) {
   LoadOptions options;
   options.overrides = std::move(overrides);
-  return loadConfig(text, study.config, options);
+  return loadConfig(parsed, options);
 }
 
 bool makeDirectories(const std::string& path, std::string* error) {
@@ -150,9 +189,10 @@ std::optional<SweepRunner> SweepRunner::make(const Study& study, Diagnostics& di
     return std::nullopt;
   }
   *exit_code = kExitUsage;
+  r.parsed_.emplace(r.text_, study.config);  // parsed once, loaded per run with its overrides
   const std::size_t before = diag.size();
   // The base config with the study's fixed values: its messages at the study's place.
-  LoadResult base = loadWith(r.text_, study, study.sets);
+  LoadResult base = loadWith(*r.parsed_, study.sets);
   if (!base.ok()) {
     for (const Diagnostic& d : base.diagnostics.sorted()) {
       const int k = d.mark.origin;
@@ -165,8 +205,10 @@ std::optional<SweepRunner> SweepRunner::make(const Study& study, Diagnostics& di
     }
     return std::nullopt;
   }
+  r.forward_ = std::any_of(study.metrics.begin(), study.metrics.end(), [](const std::string& m) { return !isInverseMetric(m); });
+  r.inverse_ = study.inverse.has_value();
   std::ostringstream settings;
-  if (!checkRunSettings(*base.config, settings)) {
+  if (r.forward_ && !checkRunSettings(*base.config, settings)) {
     std::string text = settings.str();
     while (!text.empty() && text.back() == '\n') text.pop_back();
     diag.error(study.config_mark, "config", "the base config cannot be run: " + oneLine(text));
@@ -178,7 +220,7 @@ std::optional<SweepRunner> SweepRunner::make(const Study& study, Diagnostics& di
     const StudyValue v = p.levels.empty() ? p.quantile(0.5) : p.levels[0];
     std::vector<std::string> sets = study.sets;
     sets.push_back(p.path + "=" + v.text);
-    const LoadResult one = loadWith(r.text_, study, sets);
+    const LoadResult one = loadWith(*r.parsed_, sets);
     if (!one.ok())
       diag.error(p.mark, KeyPath().key("parameters").index(j),
                  "with " + p.path + " = " + v.text + " (its " + (p.levels.empty() ? "median" : "first value") +
@@ -186,18 +228,43 @@ std::optional<SweepRunner> SweepRunner::make(const Study& study, Diagnostics& di
   }
   if (diag.size() > before) return std::nullopt;
 
+  // The motion, read and parsed once, and checked against the base config (its messages
+  // located in it): the inverse dynamics' actuators.
+  std::vector<std::string> inverse_actuators;
+  if (r.inverse_) {
+    const StudyInverse& inv = *study.inverse;
+    if (!readTextFile(inv.motion, &r.motion_text_, &error)) {
+      diag.error(inv.motion_mark, "inverse.motion", error);
+      *exit_code = kExitIo;
+      return std::nullopt;
+    }
+    Diagnostics md(inv.motion);
+    MotionTable table;
+    PreparedMotion prepared;
+    if (!parseMotion(r.motion_text_, &table, &md) || !prepareMotion(*base.config, table, inv.settings, &prepared, &md)) {
+      addMotionDiagnostics(diag, md, inv);
+      return std::nullopt;
+    }
+    inverse_actuators = inverseDynamicsOf(*base.config, prepared).actuators;
+    r.motion_ = std::move(table);
+  }
+
   // The metrics, against the base config's columns and actuators.
   exodyn::sim::Simulator sim = makeSimulator(*base.config);
   std::vector<std::string> columns = trajectoryColumns(sim.system());
   columns.erase(columns.begin());  // t
   std::vector<std::string> actuators;
   for (const exodyn::sim::Actuator& a : sim.system().actuators()) actuators.push_back(a.name);
+  auto poolOf = [&](int target) -> const std::vector<std::string>& {
+    return target == 1 ? actuators : target == 2 ? columns : inverse_actuators;
+  };
   std::vector<std::string> known;
   for (const MetricName& m : kMetricNames) {
+    if (isInverseMetric(m.prefix) && !r.inverse_) continue;
     if (m.target == 0) known.push_back(m.prefix);
-    for (const std::string& t : m.target == 1 ? actuators : m.target == 2 ? columns : std::vector<std::string>{})
-      known.push_back(std::string(m.prefix) + "." + t);
-    if (m.target != 0) known.push_back(std::string(m.prefix) + ".*");
+    if (m.target == 0) continue;
+    for (const std::string& t : poolOf(m.target)) known.push_back(std::string(m.prefix) + "." + t);
+    known.push_back(std::string(m.prefix) + ".*");
   }
   std::set<std::string> names;
   for (const StudyParameter& p : study.parameters) names.insert(p.name);
@@ -205,15 +272,17 @@ std::optional<SweepRunner> SweepRunner::make(const Study& study, Diagnostics& di
     const std::string& m = study.metrics[k];
     const SourceMark at = k < study.metric_marks.size() ? study.metric_marks[k] : study.metrics_mark;
     const KeyPath path = k < study.metric_marks.size() ? KeyPath().key("metrics").index(k) : KeyPath().key("metrics");
-    const std::size_t dot = m.find('.');
-    const std::string prefix = m.substr(0, dot), target = dot == std::string::npos ? "" : m.substr(dot + 1);
-    const MetricName* spec = nullptr;
-    for (const MetricName& n : kMetricNames)
-      if (prefix == n.prefix && (n.target == 0) == (dot == std::string::npos)) spec = &n;
+    if (isInverseMetric(m) && !r.inverse_) {
+      diag.error(at, path, "the metric '" + m + "' is of the inverse dynamics: the study needs its inverse: {motion: FILE}");
+      continue;
+    }
+    std::string target;
+    const MetricName* spec = metricOf(m, &target);
+    const std::string prefix = spec ? spec->prefix : "";
     std::vector<std::string> targets;
     if (spec && spec->target == 0) targets.push_back("");
     if (spec && spec->target != 0) {
-      const std::vector<std::string>& pool = spec->target == 1 ? actuators : columns;
+      const std::vector<std::string>& pool = poolOf(spec->target);
       if (target == "*") targets = pool;
       else if (std::find(pool.begin(), pool.end(), target) != pool.end()) targets.push_back(target);
       else spec = nullptr;
@@ -246,6 +315,13 @@ std::optional<SweepRunner> SweepRunner::make(const Study& study, Diagnostics& di
 std::string SweepRunner::fingerprint(const std::vector<DesignPoint>& points) const {
   std::uint64_t h = fnv1a(header_ + "\n" + study_.config + "\n" + text_ + "\n");
   for (const std::string& s : study_.sets) h = fnv1a(s + "\n", h);
+  if (study_.inverse) {  // the motion and how it is read
+    const InverseSettings& st = study_.inverse->settings;
+    h = fnv1a(study_.inverse->motion + "\n" + motion_text_ + "\n" + st.angles + "," + st.coordinates + "," +
+                  shortestDecimal(st.filter_hz) + "," + std::to_string(st.filter_order) + "," + std::to_string(st.stencil) + "\n",
+              h);
+    for (const std::string& m : st.maps) h = fnv1a(m + "\n", h);
+  }
   for (const DesignPoint& p : points) h = fnv1a(p.id + "\n", h);
   char buf[17];
   std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
@@ -253,7 +329,7 @@ std::string SweepRunner::fingerprint(const std::vector<DesignPoint>& points) con
 }
 
 std::optional<Config> SweepRunner::config(const DesignPoint& point, Diagnostics& diag) const {
-  LoadResult loaded = loadWith(text_, study_, pointOverrides(study_, point));
+  LoadResult loaded = loadWith(*parsed_, pointOverrides(study_, point));
   if (!loaded.ok()) {
     diag = loaded.diagnostics;
     return std::nullopt;
@@ -273,13 +349,18 @@ SweepOutcome SweepRunner::run(const DesignPoint& point, const volatile std::sig_
     return out;
   };
   try {
-    LoadResult loaded = loadWith(text_, study_, pointOverrides(study_, point));
+    LoadResult loaded = loadWith(*parsed_, pointOverrides(study_, point));
     if (!loaded.ok()) {
       out.status = "invalid";
       out.message = refusal(loaded.diagnostics);
       return finish();
     }
     const Config& cfg = *loaded.config;
+    if (inverse_ && !runInverse(cfg, trajectory, out)) return finish();
+    if (!forward_) {
+      out.status = "completed";
+      return finish();
+    }
     exodyn::sim::Simulator sim = makeSimulator(cfg, stop);
     const std::vector<std::string> columns = trajectoryColumns(sim.system());
     std::vector<std::string> actuators;
@@ -289,6 +370,7 @@ SweepOutcome SweepRunner::run(const DesignPoint& point, const volatile std::sig_
     std::vector<double> acc(metrics_.size(), nan);
     for (std::size_t k = 0; k < metrics_.size(); ++k) {
       const SweepMetric& m = metrics_[k];
+      if (isInverseKind(m.kind)) continue;
       const std::vector<std::string>& pool = m.kind == Kind::PeakPower ? actuators : columns;
       const auto it = std::find(pool.begin(), pool.end(), m.target);
       if (!m.target.empty() && it != pool.end()) at[k] = static_cast<int>(it - pool.begin());
@@ -336,6 +418,7 @@ SweepOutcome SweepRunner::run(const DesignPoint& point, const volatile std::sig_
     for (std::size_t k = 0; k < metrics_.size(); ++k) {
       const SweepMetric& m = metrics_[k];
       double& v = out.metrics[k];
+      if (isInverseKind(m.kind)) continue;  // runInverse's
       switch (m.kind) {
         case Kind::WorkIn: v = res.work_in; break;
         case Kind::Dissipated: v = res.dissipated; break;
@@ -357,6 +440,7 @@ SweepOutcome SweepRunner::run(const DesignPoint& point, const volatile std::sig_
         case Kind::PeakPower:
           if (at[k] >= 0) v = acc[k];
           break;
+        default: break;
       }
     }
   } catch (const std::exception& e) {
@@ -364,6 +448,51 @@ SweepOutcome SweepRunner::run(const DesignPoint& point, const volatile std::sig_
     out.message = oneLine(e.what());
   }
   return finish();
+}
+
+bool SweepRunner::runInverse(const Config& cfg, const std::string& trajectory, SweepOutcome& out) const {
+  const StudyInverse& inv = *study_.inverse;
+  Diagnostics md(inv.motion);
+  PreparedMotion motion;
+  if (!prepareMotion(cfg, *motion_, inv.settings, &motion, &md)) {
+    out.status = "invalid";
+    out.message = oneLine(motionRefusal(md, inv.motion));
+    return false;
+  }
+  const InverseResult r = inverseDynamicsOf(cfg, motion);
+  if (!trajectory.empty()) {
+    const std::string path = trajectory.substr(0, trajectory.size() - 4) + ".inverse.csv";  // ID.csv
+    OutputFile file;
+    std::string error;
+    if (!file.open(path, &error)) throw std::runtime_error(error);
+    file.write(inverseRowsText(r, OutputFormat::Csv));
+    if (!file.commit(&error)) throw std::runtime_error(error);
+  }
+  // inverse_core's figures of each actuator over the whole motion (the summary's).
+  const Eigen::Index ns = motion.t.size();
+  std::vector<std::optional<ActuatorSizing>> sizing(r.actuators.size());
+  for (std::size_t k = 0; k < metrics_.size(); ++k) {
+    const SweepMetric& m = metrics_[k];
+    if (!isInverseKind(m.kind)) continue;
+    double& v = out.metrics[k];
+    if (m.kind == Kind::InvMaxResidual) v = maxAbs(r.residual);
+    if (m.kind == Kind::InvMaxGeneralizedForce) v = maxAbs(r.Q);
+    const auto it = std::find(r.actuators.begin(), r.actuators.end(), m.target);
+    if (m.target.empty() || it == r.actuators.end()) continue;
+    const std::size_t a = static_cast<std::size_t>(it - r.actuators.begin());
+    if (!sizing[a]) sizing[a] = actuatorSizing(motion.t, r, static_cast<int>(a), 0, ns - 1);
+    const ActuatorSizing& z = *sizing[a];
+    switch (m.kind) {
+      case Kind::InvPeak: v = z.peak; break;
+      case Kind::InvPeakSpeed: v = z.peak_speed; break;
+      case Kind::InvPeakPower: v = z.peak_power; break;
+      case Kind::InvRms: v = z.rms; break;
+      case Kind::InvPositiveWork: v = z.positive_work; break;
+      case Kind::InvNegativeWork: v = z.negative_work; break;
+      default: break;
+    }
+  }
+  return true;
 }
 
 std::string SweepRunner::row(const DesignPoint& point, const SweepOutcome& o) const {

@@ -24,7 +24,10 @@ struct SweepMetric {
   enum class Kind {
     WorkIn, Dissipated, EnergyResidual, TFinal, Steps, RhsEvals,  // the summary's numbers
     PositiveWork, NegativeWork, PeakPower,                         // per actuator (`target`)
-    Final, Max, Min, Peak                                          // per trajectory column (`target`)
+    Final, Max, Min, Peak,                                         // per trajectory column (`target`)
+    // the study's inverse dynamics (`inverse`): inverse_core's sizing, per actuator (`target`)
+    InvPeak, InvPeakSpeed, InvPeakPower, InvRms, InvPositiveWork, InvNegativeWork,
+    InvMaxResidual, InvMaxGeneralizedForce  // of the whole motion
   } kind;
   std::string column;  ///< the table's column name ("positive_work.M_phi_1")
   std::string target;  ///< the actuator or trajectory column it is of ("" for the summary's)
@@ -58,7 +61,7 @@ class SweepRunner {
   std::string fingerprint(const std::vector<DesignPoint>& points) const;
 
   /// Runs one point. `trajectory`: also write the run's trajectory (CSV) to this file ("":
-  /// no). `stop`: SimulationOptions::stop_flag (the run then has status "stopped").
+  /// no; the inverse dynamics' per-sample rows go to the same name ending .inverse.csv). `stop`: SimulationOptions::stop_flag (the run then has status "stopped").
   SweepOutcome run(const DesignPoint& point, const volatile std::sig_atomic_t* stop = nullptr,
                    const std::string& trajectory = "") const;
   /// The table row of a point and its outcome, ending with '\n'.
@@ -69,8 +72,16 @@ class SweepRunner {
 
  private:
   SweepRunner() = default;
+  /// The inverse dynamics of the study's motion with `cfg` into out.metrics; false, with
+  /// out's status and message, if the motion does not fit the run's config.
+  bool runInverse(const Config& cfg, const std::string& trajectory, SweepOutcome& out) const;
   Study study_;
   std::string text_;  ///< the base config's text
+  std::optional<ParsedConfig> parsed_;  ///< the text parsed (once: each run copies the tree)
+  bool forward_ = true;   ///< some metric needs the forward run (exosim run)
+  bool inverse_ = false;  ///< some metric needs the inverse dynamics of the study's motion
+  std::string motion_text_;         ///< the study's motion file (`inverse.motion`)
+  std::optional<MotionTable> motion_;  ///< parsed once
   std::vector<SweepMetric> metrics_;
   std::string header_;
 };

@@ -26,7 +26,20 @@ const KeyTable& studyKeys() {
       {"set", Need::Optional, "", "fixed overrides of every run, key path: value"},
       {"parameters", Need::Required, "", "the list of parameters, each a key path and its values"},
       {"design", Need::Optional, "", "grid (default), random or lhs"},
+      {"inverse", Need::Optional, "", "each run's inverse dynamics of a motion: {motion: FILE, ...}"},
       {"metrics", Need::Optional, "", "the results of each run to tabulate"},
+  };
+  return t;
+}
+const KeyTable& inverseKeys() {
+  static const KeyTable t = {
+      {"motion", Need::Required, "", "the motion file, relative to the study file (as exosim inverse --motion)"},
+      {"map", Need::Optional, "", "a list of TARGET=COLUMN or TARGET=-COLUMN (as --map)"},
+      {"angles", Need::Optional, "", "rad or deg (as --angles)"},
+      {"coordinates", Need::Optional, "", "absolute or joint (as --coordinates)"},
+      {"filter_hz", Need::Optional, "", "the low-pass cutoff [Hz] (as --filter-hz)"},
+      {"filter_order", Need::Optional, "", "the filter's order (as --filter-order)"},
+      {"stencil", Need::Optional, "", "samples of the differentiation stencil (as --stencil)"},
   };
   return t;
 }
@@ -154,12 +167,66 @@ class StudyReader {
     if (root.has("design")) readDesign(root.value("design"), root.path("design"), root.valueMark("design"));
     if (root.has("parameters"))
       readParameters(root.value("parameters"), root.path("parameters"), root.valueMark("parameters"));
+    if (root.has("inverse")) readInverse(root.value("inverse"), root.path("inverse"), root.valueMark("inverse"));
     s_.metrics_mark = root.has("metrics") ? root.valueMark("metrics") : root.mark();
     if (root.has("metrics")) readMetrics(root.value("metrics"), root.path("metrics"));
+    else if (root.has("inverse"))
+      s_.metrics = {"inverse.peak.*", "inverse.peak_power.*", "inverse.positive_work.*", "inverse.negative_work.*"};
     else s_.metrics = {"W_in", "D", "energy_residual", "positive_work.*", "negative_work.*"};
   }
 
  private:
+  void readInverse(const YAML::Node& node, const KeyPath& path, SourceMark mark) {
+    MapReader r(ctx_, node, path, inverseKeys(), "a map {motion: FILE, map, angles, coordinates, filter_hz, ...}", mark);
+    if (!r.ok()) return;
+    StudyInverse inv;
+    inv.mark = mark;
+    InverseSettings& st = inv.settings;
+    const std::size_t before = ctx_.diag.size();
+    if (r.has("motion")) {
+      inv.motion_mark = r.valueMark("motion");
+      const auto t = readText(ctx_, r.value("motion"), r.path("motion"), inv.motion_mark, "the file name of the motion");
+      if (t && t->empty()) ctx_.diag.error(inv.motion_mark, r.path("motion"), "expected a file name, found ''");
+      if (t && !t->empty()) inv.motion = (*t)[0] == '/' ? *t : directoryOf(s_.source) + *t;
+    }
+    if (r.has("map")) {
+      const YAML::Node m = r.value("map");
+      if (!m.IsSequence()) {
+        ctx_.diag.error(r.valueMark("map"), r.path("map"), "expected a list such as [theta1_2=-knee_angle_r], found " + describe(m));
+      } else {
+        for (std::size_t k = 0; k < m.size(); ++k) {
+          const SourceMark at = markOf(m[k]).known() ? markOf(m[k]) : r.valueMark("map");
+          if (const auto t = readText(ctx_, m[k], r.path("map").index(k), at, "TARGET=COLUMN")) st.maps.push_back(*t);
+        }
+      }
+    }
+    if (r.has("angles"))
+      if (const auto c = readChoice(ctx_, r.value("angles"), r.path("angles"), r.valueMark("angles"), {"rad", "deg"}))
+        st.angles = *c;
+    if (r.has("coordinates"))
+      if (const auto c = readChoice(ctx_, r.value("coordinates"), r.path("coordinates"), r.valueMark("coordinates"),
+                                    {"absolute", "joint"}))
+        st.coordinates = *c;
+    if (r.has("filter_hz")) {
+      if (const auto v = readFiniteNumber(ctx_, r, "filter_hz", "[Hz]")) {
+        if (*v > 0) st.filter_hz = *v;
+        else ctx_.diag.error(r.valueMark("filter_hz"), r.path("filter_hz"), "must be > 0 [Hz], found " + shortestDecimal(*v));
+      }
+    }
+    for (const char* key : {"filter_order", "stencil"})
+      if (r.has(key))
+        if (const auto n = readInteger(ctx_, r.value(key), r.path(key), r.valueMark(key)))
+          (std::string(key) == "stencil" ? st.stencil : st.filter_order) = static_cast<int>(std::max(-1000000L, std::min(*n, 1000000L)));
+    if (ctx_.diag.size() > before) return;
+    std::string option;
+    if (const std::string why = inverseSettingsError(st, &option); !why.empty()) {
+      std::string key = option;
+      std::replace(key.begin(), key.end(), '-', '_');
+      ctx_.diag.error(r.valueMark(key), r.path(key), why);
+      return;
+    }
+    s_.inverse = std::move(inv);
+  }
   void readSets(const YAML::Node& node, const KeyPath& path, SourceMark mark) {
     if (!node.IsMap()) {
       ctx_.diag.error(mark, path, "expected a map of key paths to values, found " + describe(node));

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "diagnostics.hpp"
+#include "inverse_core.hpp"
 
 namespace exosim {
 
@@ -45,6 +46,15 @@ struct StudyDesign {
   std::uint64_t seed = 0;   ///< random, lhs
 };
 
+/// The study's `inverse` (docs/sweep.md, "Inverse dynamics"): each run's inverse dynamics
+/// of a motion, as `exosim inverse CONFIG --motion FILE` with these settings.
+struct StudyInverse {
+  std::string motion;        ///< the motion file, resolved against the study file's directory
+  SourceMark mark;           ///< the `inverse` key's value
+  SourceMark motion_mark;    ///< the `motion` key's value
+  InverseSettings settings;  ///< map, angles, coordinates, filter_hz, filter_order, stencil
+};
+
 /// A loaded study: everything is checked but the config itself (sweep_run.hpp's checkStudy).
 struct Study {
   std::string source;       ///< the study file as given
@@ -54,6 +64,7 @@ struct Study {
   std::vector<SourceMark> set_marks;  ///< where each is in the study
   std::vector<StudyParameter> parameters;
   StudyDesign design;
+  std::optional<StudyInverse> inverse;  ///< `inverse`, if given
   std::vector<std::string> metrics;  ///< as written (`positive_work.*` not yet expanded)
   std::vector<SourceMark> metric_marks;
   SourceMark metrics_mark;  ///< the `metrics` key's value (or the root, when left out)

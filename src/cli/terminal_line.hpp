@@ -11,6 +11,20 @@
 
 namespace exosim {
 
+/// The time left of a progress line: "H:MM:SS" (rounded to the second), "1.2e+04 h" from
+/// 10^9 s on, "-" for a negative or undefined one.
+inline std::string etaText(double seconds) {
+  char buf[48];
+  if (!(seconds >= 0)) return "-";
+  if (seconds >= 1e9) {
+    std::snprintf(buf, sizeof buf, "%.3g h", seconds / 3600);
+  } else {
+    const long long s = static_cast<long long>(seconds + 0.5);
+    std::snprintf(buf, sizeof buf, "%lld:%02lld:%02lld", s / 3600, s / 60 % 60, s % 60);
+  }
+  return buf;
+}
+
 class TerminalLine {
  public:
   /// Draws `line` (`len` characters, as snprintf returned: it may exceed `capacity - 1`, the

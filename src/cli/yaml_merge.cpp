@@ -25,10 +25,13 @@ struct as_if<exosim::YamlNodeAccess, exosim::YamlNodeAccess> {
   /// A new node like `n` (type, text, tag, style, mark) but without children, made in the
   /// memory of `n`'s document: putting it in that document then merges no memory (which
   /// copies a set of every node: quadratic over many copies).
-  static Node likeOf(const Node& n) {
+  static Node likeOf(const Node& n) { return likeOf(n, n); }
+  /// The same, made in the memory of `owner`'s document.
+  static Node likeOf(const Node& n, const Node& owner) {
     n.EnsureNodeExists();
+    owner.EnsureNodeExists();
     const detail::node& from = *n.m_pNode;
-    detail::node& out = n.m_pMemory->create_node();
+    detail::node& out = owner.m_pMemory->create_node();
     if (from.type() == NodeType::Scalar)
       out.set_scalar(from.scalar());
     else
@@ -36,7 +39,7 @@ struct as_if<exosim::YamlNodeAccess, exosim::YamlNodeAccess> {
     out.set_tag(from.tag());
     out.set_style(from.style());
     out.set_mark(from.mark());
-    return Node(out, n.m_pMemory);
+    return Node(out, owner.m_pMemory);
   }
 };
 }  // namespace YAML
@@ -247,7 +250,34 @@ class Unsharer {
   bool failed_ = false;
 };
 
+/// The deep copy of deepCopy(): every node copied once into the memory of `owner_`.
+class Copier {
+ public:
+  YAML::Node copy(const YAML::Node& node) {
+    if (!node.IsDefined()) return node;
+    const void* id = Access::id(node);
+    const auto done = copies_.find(id);
+    if (done != copies_.end()) return done->second;  // shared (or a cycle): stays so
+    YAML::Node out = Access::likeOf(node, owner_);
+    copies_.emplace(id, out);
+    if (node.IsMap())
+      for (auto it = node.begin(); it != node.end(); ++it) out.force_insert(copy(it->first), copy(it->second));
+    else if (node.IsSequence())
+      for (auto it = node.begin(); it != node.end(); ++it) out.push_back(copy(*it));
+    return out;
+  }
+
+ private:
+  YAML::Node owner_{YAML::NodeType::Null};  ///< a new document's memory
+  std::unordered_map<const void*, YAML::Node> copies_;
+};
+
 }  // namespace
+
+YAML::Node deepCopy(const YAML::Node& doc) {
+  Copier c;
+  return c.copy(doc);
+}
 
 bool resolveMergeKeys(YAML::Node doc, Diagnostics& diag) {
   Merger m(diag);

@@ -39,4 +39,10 @@ bool resolveMergeKeys(YAML::Node doc, Diagnostics& diag);
 /// is left shared.
 bool unshareAliases(YAML::Node& doc, Diagnostics& diag);
 
+/// A copy of `doc` that shares no node with it, each node with its type, text, tag, style
+/// and mark (yaml-cpp's Clone drops the marks); a node that `doc` reaches twice (a cycle)
+/// is copied once and reached twice in the copy too. Only reads `doc`: copies of one
+/// document may be made on several threads at once (ParsedConfig, config.hpp).
+YAML::Node deepCopy(const YAML::Node& doc);
+
 }  // namespace exosim

@@ -2,7 +2,8 @@
 #   cli.sweep.<case>     sweep_checks.py (Debian's python3, standard library): the grid,
 #                        random and lhs expansions (--dry-run), the metrics against exosim run,
 #                        --print-config, --save-trajectories, sharding and --merge, failing
-#                        runs, SIGINT and SIGKILL then --resume
+#                        runs, SIGINT and SIGKILL then --resume, the inverse dynamics per run
+#                        against exosim inverse
 #   cli.sweep.bad.<name> a malformed study (tests/cli/study_bad/*.yaml): the located messages
 #                        of its "# expect:" lines, exit 2 (or its expect-exit), nothing on stdout
 #   cli.sweep.plot       tools/plot_sweep.py on a study's table (when matplotlib is there)
@@ -23,7 +24,7 @@ exosim_usage_test(sweep_help 0 stdout "Usage: exosim sweep" sweep --help)
 exosim_usage_test(sweep_shard 2 stderr "--shard: expected K/N with 1 <= K <= N" sweep study/grid.yaml --shard 4/3)
 exosim_usage_test(sweep_missing_study 4 stderr "cannot read 'study/no_such.yaml'" sweep study/no_such.yaml)
 if(DEFINED EXOSIM_TEST_PYTHON)
-  foreach(case IN ITEMS grid random lhs metrics shard failing sigint sigkill resume progress)
+  foreach(case IN ITEMS grid random lhs metrics shard failing sigint sigkill resume progress inverse)
     add_test(NAME cli.sweep.${case}
       COMMAND ${EXOSIM_TEST_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/sweep_checks.py $<TARGET_FILE:exosim>
               ${case} ${CMAKE_CURRENT_BINARY_DIR}/sweep_work

@@ -27,6 +27,10 @@ Run from tests/cli (the studies are study/*.yaml). Cases:
   resume     a finished study resumed runs nothing; a DIR of another study is refused
   progress   on a pseudo-terminal: the progress line (done / total, failures, rate, ETA),
              erased before the closing note; -q: nothing on stderr
+  inverse    a study with `inverse` (study/inverse.yaml): each inverse metric of every row
+             equals `exosim inverse` of the run's --print-config with the same motion and
+             settings (--summary), bit for bit; the forward metric beside it equals exosim
+             run's; --save-trajectories writes ID.inverse.csv equal to exosim inverse -o
   plot       tools/plot_sweep.py (4th argument) on a table: a PNG; an untyped CSV: exit 1
 
 Only the standard library (Debian's python3).
@@ -479,6 +483,51 @@ def case_progress():
     q = subprocess.run([EXOSIM, "sweep", "study/lhs.yaml", "-o", d, "--resume", "-q"], stderr=subprocess.PIPE)
     if q.returncode != 0 or q.stderr:
         fail("-q: exit %d, stderr %r" % (q.returncode, q.stderr))
+
+
+def case_inverse():
+    import json
+    d = fresh("inverse")
+    run(["sweep", "study/inverse.yaml", "-o", d, "-q", "-j", "2", "--save-trajectories"])
+    header, rows = table(read(os.path.join(d, "results.csv")))
+    if len(rows) != 6 or any(r["status"] != "completed" for r in rows):
+        fail("expected 6 completed rows: %r" % [(r["status"], r["message"]) for r in rows])
+    names = [h.rsplit(":", 1)[0] for h in header]
+    acts = [n[len("inverse.peak."):] for n in names if n.startswith("inverse.peak.")]
+    if not acts:
+        fail("no inverse.peak.* columns in %r" % names)
+    motion = "../../examples/gait/walk_cycle.csv"
+    for r in rows:
+        cfg = os.path.join(d, r["id"] + ".yaml")
+        out, _ = run(["sweep", "study/inverse.yaml", "--print-config", r["id"]])
+        with open(cfg, "w") as f:
+            f.write(out)
+        summary, per_sample = os.path.join(d, r["id"] + ".json"), os.path.join(d, r["id"] + ".inv.csv")
+        run(["inverse", cfg, "--motion", motion, "--angles", "deg", "--filter-hz", "6", "--stencil", "5",
+             "--summary", summary, "-o", per_sample])
+        with open(summary) as f:
+            s = json.load(f, parse_float=str, parse_int=str)
+        by_name = {a["name"]: a for a in s["actuators"]}
+        if sorted(by_name) != sorted(acts):
+            fail("actuators %r, the summary's %r" % (acts, sorted(by_name)))
+        for a in acts:
+            for fig in ("peak", "peak_speed", "peak_power", "rms", "positive_work", "negative_work"):
+                if r["inverse.%s.%s" % (fig, a)] != by_name[a][fig]:
+                    fail("run %s: inverse.%s.%s = %s, exosim inverse: %s" % (r["id"], fig, a, r["inverse.%s.%s" % (fig, a)], by_name[a][fig]))
+        for fig in ("max_abs_residual", "max_abs_generalized_force"):
+            if r["inverse." + fig] != s[fig]:
+                fail("run %s: inverse.%s = %s, exosim inverse: %s" % (r["id"], fig, r["inverse." + fig], s[fig]))
+        if read(os.path.join(d, "runs", r["id"] + ".inverse.csv")) != read(per_sample):
+            fail("runs/%s.inverse.csv differs from exosim inverse -o" % r["id"])
+        run_summary = os.path.join(d, r["id"] + ".run.json")
+        run(["run", cfg, "--summary", run_summary, "-o", "/dev/null", "-q"])
+        with open(run_summary) as f:
+            w = json.load(f, parse_float=str, parse_int=str)
+        if r["W_in"] != w["work_in"]:
+            fail("run %s: W_in = %s, exosim run: %s" % (r["id"], r["W_in"], w["work_in"]))
+    # The peak knee torque changes with the shank's amplitude (the designs differ).
+    if len(set(r["inverse.peak." + acts[-1]] for r in rows)) < 2:
+        fail("every design gives the same inverse.peak.%s" % acts[-1])
 
 
 globals()["case_" + CASE]()
