@@ -74,8 +74,11 @@ const MetricName* metricOf(const std::string& m, std::string* target) {
 /// The motion file's messages in the study's diagnostics: located in that file, sorted at the
 /// study's `inverse.motion`.
 void addMotionDiagnostics(Diagnostics& diag, const Diagnostics& motion, const StudyInverse& inv) {
-  for (const Diagnostic& d : motion.sorted())
-    diag.errorIn(inv.motion, d.mark, inv.motion_mark, KeyPath::parse(d.path).value_or(KeyPath()), d.message);
+  for (Diagnostic d : motion.sorted()) {
+    d.file = inv.motion;
+    d.anchor = inv.motion_mark;
+    diag.items().push_back(d);
+  }
 }
 
 /// The motion's messages of one run, one line ("walk.csv:3:1: message; ...").

@@ -217,15 +217,13 @@ class StudyReader {
       if (r.has(key))
         if (const auto n = readInteger(ctx_, r.value(key), r.path(key), r.valueMark(key)))
           (std::string(key) == "stencil" ? st.stencil : st.filter_order) = static_cast<int>(std::max(-1000000L, std::min(*n, 1000000L)));
-    if (ctx_.diag.size() > before) return;
     std::string option;
     if (const std::string why = inverseSettingsError(st, &option); !why.empty()) {
       std::string key = option;
       std::replace(key.begin(), key.end(), '-', '_');
-      ctx_.diag.error(r.valueMark(key), r.path(key), why);
-      return;
+      ctx_.diag.error(r.has(key) ? r.valueMark(key) : mark, r.path(key), why);
     }
-    s_.inverse = std::move(inv);
+    if (ctx_.diag.size() == before) s_.inverse = std::move(inv);
   }
   void readSets(const YAML::Node& node, const KeyPath& path, SourceMark mark) {
     if (!node.IsMap()) {

@@ -28,8 +28,8 @@ Run from tests/cli (the studies are study/*.yaml). Cases:
   progress   on a pseudo-terminal: the progress line (done / total, failures, rate, ETA),
              erased before the closing note; -q: nothing on stderr
   inverse    a study with `inverse` (study/inverse.yaml): each inverse metric of every row
-             equals `exosim inverse` of the run's --print-config with the same motion and
-             settings (--summary), bit for bit; the forward metric beside it equals exosim
+             equals `exosim inverse BASE --set ...` (the run's values) with the same motion
+             and settings (--summary), bit for bit; the forward metric beside it equals exosim
              run's; --save-trajectories writes ID.inverse.csv equal to exosim inverse -o
   plot       tools/plot_sweep.py (4th argument) on a table: a PNG; an untyped CSV: exit 1
 
@@ -497,14 +497,14 @@ def case_inverse():
     if not acts:
         fail("no inverse.peak.* columns in %r" % names)
     motion = "../../examples/gait/walk_cycle.csv"
+    base = "../../examples/gait/leg_swing.yaml"
     for r in rows:
-        cfg = os.path.join(d, r["id"] + ".yaml")
-        out, _ = run(["sweep", "study/inverse.yaml", "--print-config", r["id"]])
-        with open(cfg, "w") as f:
-            f.write(out)
+        # The run is exactly exosim inverse BASE --set ... (the study's set, then its parameters).
+        sets = ["--set", "simulation.t_end=0.05", "--set", "links[1].length.delta.sine.amplitude=" + r["amplitude"],
+                "--set", "links[1].length.delta.sine.phase=" + r["phase"]]
         summary, per_sample = os.path.join(d, r["id"] + ".json"), os.path.join(d, r["id"] + ".inv.csv")
-        run(["inverse", cfg, "--motion", motion, "--angles", "deg", "--filter-hz", "6", "--stencil", "5",
-             "--summary", summary, "-o", per_sample])
+        run(["inverse", base, "--motion", motion, "--angles", "deg", "--filter-hz", "6", "--stencil", "5",
+             "--summary", summary, "-o", per_sample] + sets)
         with open(summary) as f:
             s = json.load(f, parse_float=str, parse_int=str)
         by_name = {a["name"]: a for a in s["actuators"]}
@@ -520,7 +520,7 @@ def case_inverse():
         if read(os.path.join(d, "runs", r["id"] + ".inverse.csv")) != read(per_sample):
             fail("runs/%s.inverse.csv differs from exosim inverse -o" % r["id"])
         run_summary = os.path.join(d, r["id"] + ".run.json")
-        run(["run", cfg, "--summary", run_summary, "-o", "/dev/null", "-q"])
+        run(["run", base, "--summary", run_summary, "-o", "/dev/null", "-q"] + sets)
         with open(run_summary) as f:
             w = json.load(f, parse_float=str, parse_int=str)
         if r["W_in"] != w["work_in"]:

@@ -10,5 +10,6 @@ parameters:
   - path: links[1].mass
     values: [4, 5]
 
-# expect: study_bad/inverse_keys.yaml:8:16: inverse.coordinates: PLACEHOLDER
-# expect-lines: 1
+# expect: study_bad/inverse_keys.yaml:7:17: inverse.filter_order: must be even, 2..8, found 3
+# expect: study_bad/inverse_keys.yaml:8:16: inverse.coordinates: expected absolute or joint, found the string 'joints'; did you mean 'joint'?
+# expect-lines: 2

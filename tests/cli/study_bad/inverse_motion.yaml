@@ -5,5 +5,6 @@ parameters:
   - path: links[1].mass
     values: [4, 5]
 
-# expect: PLACEHOLDER
+# expect: study_bad/bad_motion.csv:3:8: column 'theta1_2': expected a finite number, found 'oops'
+# expect-also-in: study_bad/bad_motion.csv
 # expect-lines: 1

@@ -5,6 +5,6 @@ parameters:
   - path: links[1].mass
     values: [4, 5]
 
-# expect: study_bad/inverse_no_motion.yaml:3:20: inverse.motion: cannot read 'study_bad/no_such_motion.csv': No such file or directory
+# expect: study_bad/inverse_no_motion.yaml:3:19: inverse.motion: cannot read 'study_bad/no_such_motion.csv': No such file or directory
 # expect-lines: 1
 # expect-exit: 4
