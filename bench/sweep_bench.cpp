@@ -28,6 +28,7 @@
 #include <vector>
 
 #include <sys/resource.h>
+#include <time.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -45,6 +46,12 @@ double cpuSeconds() {
   rusage u{};
   getrusage(RUSAGE_SELF, &u);
   return u.ru_utime.tv_sec + u.ru_stime.tv_sec + 1e-6 * (u.ru_utime.tv_usec + u.ru_stime.tv_usec);
+}
+
+double threadCpuSeconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
 }
 
 [[noreturn]] void die(const std::string& msg) {
@@ -222,12 +229,61 @@ int main(int argc, char** argv) {
               "%.2f %% of the run time; CPU time: direct %.3f s, sweep -j1 %.3f s: %.3f ms a run, %.2f %% (target <= 5 %%)\n",
               bestDirect, 1e3 * per_run, best1, 1e3 * overhead, 100 * overhead / per_run, cpuDirect, cpuJ1,
               1e3 * cpu_overhead, 100 * cpu_overhead / cpu_per_run);
-  const double run_per_run = bestRun / static_cast<double>(runs), cpu_run_per_run = cpuRun / static_cast<double>(runs);
+  const double run_per_run = bestRun / static_cast<double>(runs);
   std::printf("overhead (b) against exosim run --set: %.3f s (%.3f ms a run; CPU %.3f s), sweep -j1: %+.3f ms a run, "
               "%+.2f %%; CPU time %+.3f ms a run, %+.2f %%\n",
               bestRun, 1e3 * run_per_run, cpuRun, 1e3 * (best1 - bestRun) / runs, 100 * (best1 - bestRun) / bestRun,
               1e3 * (cpuJ1 - cpuRun) / runs, 100 * (cpuJ1 - cpuRun) / cpuRun);
 
+  // The same three, interleaved run by run on this thread (CPU time of the thread), so that a
+  // shared machine's load falls on each alike: the simulation alone, as exosim run --set
+  // (parse + load + simulate), and the sweep's run with its row (the config from the parsed
+  // tree and the overrides, the simulation, the metrics, the row's text).
+  double cpuSim = 0, cpuAsRun = 0, cpuSweepRun = 0;
+  for (int r = 0; r < rounds; ++r)
+    for (std::size_t k = 0; k < l.points.size(); ++k) {
+      const exosim::DesignPoint& p = l.points[k];
+      double c0 = threadCpuSeconds();
+      simulate(configs[k]);
+      cpuSim += threadCpuSeconds() - c0;
+      c0 = threadCpuSeconds();
+      exosim::LoadOptions o;
+      o.overrides = exosim::pointOverrides(l.runner.study(), p);
+      const exosim::LoadResult c = exosim::loadConfig(base_text, l.runner.study().config, o);
+      if (!c.ok()) die("a config was refused");
+      simulate(*c.config);
+      cpuAsRun += threadCpuSeconds() - c0;
+      c0 = threadCpuSeconds();
+      const exosim::SweepOutcome out = l.runner.run(p);
+      const std::string row = l.runner.row(p, out);
+      cpuSweepRun += threadCpuSeconds() - c0;
+      if (out.status != "completed" || row.empty()) die("a sweep run failed: " + out.message);
+    }
+  const double n_int = static_cast<double>(rounds) * static_cast<double>(runs);
+  std::printf("interleaved, CPU time a run: simulation %.3f ms, as exosim run --set %.3f ms, the sweep's run %.3f ms: "
+              "the sweep's extra %.3f ms, %.2f %% of the simulation (target <= 5 %%); %+.2f %% against exosim run --set\n",
+              1e3 * cpuSim / n_int, 1e3 * cpuAsRun / n_int, 1e3 * cpuSweepRun / n_int, 1e3 * (cpuSweepRun - cpuSim) / n_int,
+              100 * (cpuSweepRun - cpuSim) / cpuSim, 100 * (cpuSweepRun - cpuAsRun) / cpuAsRun);
+  // Of it, each run's config: made from the parsed tree (the sweep) or parsed from the text.
+  const exosim::ParsedConfig parsed(base_text, l.runner.study().config);
+  double cpuFromTree = 0, cpuFromText = 0;
+  for (int r = 0; r < 10; ++r)
+    for (const exosim::DesignPoint& p : l.points) {
+      exosim::LoadOptions o;
+      o.overrides = exosim::pointOverrides(l.runner.study(), p);
+      double c0 = threadCpuSeconds();
+      if (!exosim::loadConfig(parsed, o).ok()) die("a config was refused");
+      cpuFromTree += threadCpuSeconds() - c0;
+      c0 = threadCpuSeconds();
+      if (!exosim::loadConfig(base_text, l.runner.study().config, o).ok()) die("a config was refused");
+      cpuFromText += threadCpuSeconds() - c0;
+    }
+  std::printf("a run's config (CPU): from the parsed tree %.3f ms, parsed from its text %.3f ms\n",
+              1e3 * cpuFromTree / (10.0 * runs), 1e3 * cpuFromText / (10.0 * runs));
+  std::printf("the engine's bookkeeping (journal, table, thread): sweep -j1 CPU %.3f s less %d runs' %.3f s: %+.3f ms a run\n",
+              cpuJ1, static_cast<int>(runs), cpuSweepRun / rounds, 1e3 * (cpuJ1 - cpuSweepRun / rounds) / runs);
+
+  if (memory <= 0) return 0;
   const ChildResult small = spawnMemory(argv[0], dir, memory / 10), big = spawnMemory(argv[0], dir, memory);
   if (big.done != memory) die("the memory study recorded " + std::to_string(big.done) + " of " + std::to_string(memory));
   std::printf("memory: %ld one-link runs (t_end 0.2 s, 2 threads) in %.2f s: peak RSS %.1f MB; %ld runs: %.1f MB\n",
