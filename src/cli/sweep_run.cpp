@@ -382,6 +382,7 @@ SweepOutcome SweepRunner::run(const DesignPoint& point, const volatile std::sig_
       if (m.kind == Kind::Peak || m.kind == Kind::PeakPower) acc[k] = 0.0;
     }
     std::vector<double> last;
+    const bool want_last = std::any_of(metrics_.begin(), metrics_.end(), [](const SweepMetric& m) { return m.kind == Kind::Final; });
     OutputFile file;
     std::unique_ptr<TrajectoryWriter> writer;
     std::string text, error;
@@ -406,7 +407,7 @@ SweepOutcome SweepRunner::run(const DesignPoint& point, const volatile std::sig_
         else if (kind == Kind::Min) acc[k] = std::min(acc[k], x);
         else if (kind == Kind::Peak) acc[k] = std::max(acc[k], std::abs(x));
       }
-      last.assign(v.begin(), v.end());
+      if (want_last) last.assign(v.begin(), v.end());
       if (writer) {
         writer->row(v.data(), text);
         file.write(text);
