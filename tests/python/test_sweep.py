@@ -93,3 +93,16 @@ def test_bad_study_is_located():
     first = e.value.diagnostics[0]
     assert (first.line, first.column, first.key_path) == (4, 5, "parameters[0]")
     assert "a distribution needs a random or lhs design" in first.message
+
+
+def test_inverse_study_equals_exosim(tmp_path):
+    """A study with `inverse` (each run exosim inverse of a motion): the same table from exodyn.sweep
+    on its thread pool and on a Dask LocalCluster as from exosim sweep."""
+    study = STUDIES / "inverse.yaml"
+    want = without_wall_time(exosim_table(study, str(tmp_path / "exosim")))
+    assert any(c.startswith("inverse.peak.") for c in want[0])
+    assert without_wall_time(exodyn.sweep(study, threads=2).text) == want
+    from dask.distributed import Client, LocalCluster
+    with LocalCluster(n_workers=1, threads_per_worker=2, processes=True, dashboard_address=None) as cluster, \
+            Client(cluster) as client:
+        assert without_wall_time(exodyn.sweep(study, client=client, chunk=2).text) == want
