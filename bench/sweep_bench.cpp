@@ -13,7 +13,7 @@
 //               of the simulation, the measure (target <= 5 %); and (b) as N times
 //               `exosim run --set ...` would do them (each config parsed from its text with its
 //               overrides, then simulated), in wall and CPU time
-//   memory      a study of M (10,000) one-link runs in a child process on 2 threads, and one of
+//   memory      (M > 0) a study of M (10,000) one-link runs in a child process on 2 threads, and one of
 //               M/10: their peak RSS (getrusage), which stays bounded (a row is ~0.3 kB)
 // --brief: N = 20, R = 1, M = 200 (the CTest test bench.exodyn_bench_sweep).
 #include <algorithm>
