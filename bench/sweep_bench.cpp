@@ -6,11 +6,14 @@
 //   throughput  a study of N (200) three-link runs (examples/three_link.yaml, 3 s each) with
 //               exosim sweep's engine on 1 and on 2 threads, alternately, R (3) rounds: the best
 //               wall time of each and their ratio (target >= 1.8 on 2 free cores)
-//   overhead    the same N runs simulated directly (configs loaded beforehand, makeSimulator,
-//               simulateRows) against the whole sweep on one thread (expansion, a config loaded
-//               per run with its overrides, metrics, the journal, the table): the extra time per
-//               run as a share of the run time (target <= 5 %)
-//   memory      a study of M (10,000) one-link runs in a child process on 2 threads, and one of
+//   overhead    the whole sweep on one thread (expansion, each run's config made from the parsed
+//               base config and its overrides, metrics, the journal, the table) against the same
+//               N runs done directly, in the same rounds: (a) simulated only (configs loaded
+//               beforehand, makeSimulator, simulateRows): the sweep's extra time per run as a share
+//               of the simulation, the measure (target <= 5 %); and (b) as N times
+//               `exosim run --set ...` would do them (each config parsed from its text with its
+//               overrides, then simulated), in wall and CPU time
+//   memory      (M > 0) a study of M (10,000) one-link runs in a child process on 2 threads, and one of
 //               M/10: their peak RSS (getrusage), which stays bounded (a row is ~0.3 kB)
 // --brief: N = 20, R = 1, M = 200 (the CTest test bench.exodyn_bench_sweep).
 #include <algorithm>
@@ -25,6 +28,7 @@
 #include <vector>
 
 #include <sys/resource.h>
+#include <time.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -42,6 +46,12 @@ double cpuSeconds() {
   rusage u{};
   getrusage(RUSAGE_SELF, &u);
   return u.ru_utime.tv_sec + u.ru_stime.tv_sec + 1e-6 * (u.ru_utime.tv_usec + u.ru_stime.tv_usec);
+}
+
+double threadCpuSeconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
 }
 
 [[noreturn]] void die(const std::string& msg) {
@@ -162,17 +172,35 @@ int main(int argc, char** argv) {
     if (!c) die("a config was refused");
     configs.push_back(std::move(*c));
   }
+  std::string base_text, error;
+  if (!exosim::readTextFile(l.runner.study().config, &base_text, &error)) die(error);
+  auto simulate = [](const exosim::Config& c) {
+    exodyn::sim::Simulator sim = exosim::makeSimulator(c);
+    const auto res = exosim::simulateRows(sim, c.q, c.qd, [](const std::vector<double>&, double) { return true; });
+    if (!res.ok()) die("a direct run failed: " + res.message);
+  };
   double best1 = 1e300, best2 = 1e300, bestDirect = 1e300, cpu1 = 0, cpu2 = 0, cpuDirect = 1e300, cpuJ1 = 1e300;
+  double bestRun = 1e300, cpuRun = 1e300;
   for (int r = 0; r < rounds; ++r) {
+    const auto round0 = Clock::now();
     auto t0 = Clock::now();
     double c0 = cpuSeconds();
-    for (const exosim::Config& c : configs) {
-      exodyn::sim::Simulator sim = exosim::makeSimulator(c);
-      const auto res = exosim::simulateRows(sim, c.q, c.qd, [](const std::vector<double>&, double) { return true; });
-      if (!res.ok()) die("a direct run failed: " + res.message);
-    }
+    for (const exosim::Config& c : configs) simulate(c);
     bestDirect = std::min(bestDirect, seconds(t0));
     cpuDirect = std::min(cpuDirect, cpuSeconds() - c0);
+    // As exosim run --set would: each config parsed from the text with its overrides.
+    t0 = Clock::now();
+    c0 = cpuSeconds();
+    for (const exosim::DesignPoint& p : l.points) {
+      exosim::LoadOptions o;
+      o.overrides = exosim::pointOverrides(l.runner.study(), p);
+      const exosim::LoadResult c = exosim::loadConfig(base_text, l.runner.study().config, o);
+      if (!c.ok()) die("a config was refused");
+      simulate(*c.config);
+    }
+    const double tRun = seconds(t0);
+    bestRun = std::min(bestRun, tRun);
+    cpuRun = std::min(cpuRun, cpuSeconds() - c0);
     c0 = cpuSeconds();
     const double t1 = sweepOnce(l, dir + "/out", 1);
     cpuJ1 = std::min(cpuJ1, cpuSeconds() - c0);
@@ -186,7 +214,8 @@ int main(int argc, char** argv) {
       best2 = t2;
       cpu2 = cpuSeconds() - c0;
     }
-    std::printf("  round %d: direct %.3f s, sweep -j1 %.3f s, sweep -j2 %.3f s\n", r + 1, seconds(t0) - t1 - t2, t1, t2);
+    std::printf("  round %d: direct %.3f s, as exosim run %.3f s, sweep -j1 %.3f s, sweep -j2 %.3f s\n", r + 1,
+                seconds(round0) - tRun - t1 - t2, tRun, t1, t2);
   }
   std::printf("throughput: -j1 %.3f s (CPU %.3f s), -j2 %.3f s (CPU %.3f s): speed-up %.2fx (target >= 1.8)\n",
               best1, cpu1, best2, cpu2, best1 / best2);
@@ -196,11 +225,65 @@ int main(int argc, char** argv) {
   const double overhead = (best1 - bestDirect) / static_cast<double>(runs);
   const double cpu_per_run = cpuDirect / static_cast<double>(runs);
   const double cpu_overhead = (cpuJ1 - cpuDirect) / static_cast<double>(runs);
-  std::printf("overhead: direct %.3f s (%.3f ms a run), sweep -j1 %.3f s: %.3f ms a run, %.2f %% of the run time; "
-              "CPU time: direct %.3f s, sweep -j1 %.3f s: %.3f ms a run, %.2f %% (target <= 5 %%)\n",
+  std::printf("overhead (a) against the simulation: direct %.3f s (%.3f ms a run), sweep -j1 %.3f s: %.3f ms a run, "
+              "%.2f %% of the run time; CPU time: direct %.3f s, sweep -j1 %.3f s: %.3f ms a run, %.2f %% (target <= 5 %%)\n",
               bestDirect, 1e3 * per_run, best1, 1e3 * overhead, 100 * overhead / per_run, cpuDirect, cpuJ1,
               1e3 * cpu_overhead, 100 * cpu_overhead / cpu_per_run);
+  const double run_per_run = bestRun / static_cast<double>(runs);
+  std::printf("overhead (b) against exosim run --set: %.3f s (%.3f ms a run; CPU %.3f s), sweep -j1: %+.3f ms a run, "
+              "%+.2f %%; CPU time %+.3f ms a run, %+.2f %%\n",
+              bestRun, 1e3 * run_per_run, cpuRun, 1e3 * (best1 - bestRun) / runs, 100 * (best1 - bestRun) / bestRun,
+              1e3 * (cpuJ1 - cpuRun) / runs, 100 * (cpuJ1 - cpuRun) / cpuRun);
 
+  // The same three, interleaved run by run on this thread (CPU time of the thread), so that a
+  // shared machine's load falls on each alike: the simulation alone, as exosim run --set
+  // (parse + load + simulate), and the sweep's run with its row (the config from the parsed
+  // tree and the overrides, the simulation, the metrics, the row's text).
+  double cpuSim = 0, cpuAsRun = 0, cpuSweepRun = 0;
+  for (int r = 0; r < rounds; ++r)
+    for (std::size_t k = 0; k < l.points.size(); ++k) {
+      const exosim::DesignPoint& p = l.points[k];
+      double c0 = threadCpuSeconds();
+      simulate(configs[k]);
+      cpuSim += threadCpuSeconds() - c0;
+      c0 = threadCpuSeconds();
+      exosim::LoadOptions o;
+      o.overrides = exosim::pointOverrides(l.runner.study(), p);
+      const exosim::LoadResult c = exosim::loadConfig(base_text, l.runner.study().config, o);
+      if (!c.ok()) die("a config was refused");
+      simulate(*c.config);
+      cpuAsRun += threadCpuSeconds() - c0;
+      c0 = threadCpuSeconds();
+      const exosim::SweepOutcome out = l.runner.run(p);
+      const std::string row = l.runner.row(p, out);
+      cpuSweepRun += threadCpuSeconds() - c0;
+      if (out.status != "completed" || row.empty()) die("a sweep run failed: " + out.message);
+    }
+  const double n_int = static_cast<double>(rounds) * static_cast<double>(runs);
+  std::printf("interleaved, CPU time a run: simulation %.3f ms, as exosim run --set %.3f ms, the sweep's run %.3f ms: "
+              "the sweep's extra %.3f ms, %.2f %% of the simulation (target <= 5 %%); %+.2f %% against exosim run --set\n",
+              1e3 * cpuSim / n_int, 1e3 * cpuAsRun / n_int, 1e3 * cpuSweepRun / n_int, 1e3 * (cpuSweepRun - cpuSim) / n_int,
+              100 * (cpuSweepRun - cpuSim) / cpuSim, 100 * (cpuSweepRun - cpuAsRun) / cpuAsRun);
+  // Of it, each run's config: made from the parsed tree (the sweep) or parsed from the text.
+  const exosim::ParsedConfig parsed(base_text, l.runner.study().config);
+  double cpuFromTree = 0, cpuFromText = 0;
+  for (int r = 0; r < 10; ++r)
+    for (const exosim::DesignPoint& p : l.points) {
+      exosim::LoadOptions o;
+      o.overrides = exosim::pointOverrides(l.runner.study(), p);
+      double c0 = threadCpuSeconds();
+      if (!exosim::loadConfig(parsed, o).ok()) die("a config was refused");
+      cpuFromTree += threadCpuSeconds() - c0;
+      c0 = threadCpuSeconds();
+      if (!exosim::loadConfig(base_text, l.runner.study().config, o).ok()) die("a config was refused");
+      cpuFromText += threadCpuSeconds() - c0;
+    }
+  std::printf("a run's config (CPU): from the parsed tree %.3f ms, parsed from its text %.3f ms\n",
+              1e3 * cpuFromTree / (10.0 * runs), 1e3 * cpuFromText / (10.0 * runs));
+  std::printf("the engine's bookkeeping (journal, table, thread): sweep -j1 CPU %.3f s less %d runs' %.3f s: %+.3f ms a run\n",
+              cpuJ1, static_cast<int>(runs), cpuSweepRun / rounds, 1e3 * (cpuJ1 - cpuSweepRun / rounds) / runs);
+
+  if (memory <= 0) return 0;
   const ChildResult small = spawnMemory(argv[0], dir, memory / 10), big = spawnMemory(argv[0], dir, memory);
   if (big.done != memory) die("the memory study recorded " + std::to_string(big.done) + " of " + std::to_string(memory));
   std::printf("memory: %ld one-link runs (t_end 0.2 s, 2 threads) in %.2f s: peak RSS %.1f MB; %ld runs: %.1f MB\n",
