@@ -1,12 +1,12 @@
 # Fallback for exodyn::sim when SUNDIALS' CMake package (SUNDIALSConfig.cmake) is not
-# installed: finds CVODE 6's headers and its library directly. libsundials_cvode bundles the
+# installed: finds CVODE 6's headers and CVODES' library directly. libsundials_cvodes bundles the
 # modules exodyn::sim uses (serial vector, dense matrix and linear solver, fixed-point
 # nonlinear solver), so each SUNDIALS::<component> of EXODYN_SUNDIALS_COMPONENTS becomes an
 # imported target for that one library; SUNDIALS::arkode is ARKODE's own library
 # (libsundials_arkode.so.5 of SUNDIALS 6, Debian: libsundials-arkode5), for `method: erk`.
 #
 # tools/setup.sh --only exosim relies on it: on Debian it installs the runtime package
-# libsundials-cvode6 and unpacks the headers of libsundials-dev under build/_deps/ without
+# libsundials-cvodes6 and unpacks the headers of libsundials-dev under build/_deps/ without
 # installing that package, whose dependencies (MPI, PETSc, hypre, gfortran: about 190
 # packages) exosim does not use. Hints: EXODYN_CVODE_INCLUDE_DIR, EXODYN_CVODE_LIBRARY,
 # EXODYN_ARKODE_LIBRARY.
@@ -16,8 +16,8 @@
 # Sets SUNDIALS_FOUND and SUNDIALS_VERSION.
 find_path(EXODYN_CVODE_INCLUDE_DIR NAMES cvode/cvode.h sundials/sundials_config.h
           DOC "Directory holding cvode/cvode.h (SUNDIALS 6)")
-find_library(EXODYN_CVODE_LIBRARY NAMES sundials_cvode libsundials_cvode.so.6
-             DOC "libsundials_cvode (SUNDIALS 6)")
+find_library(EXODYN_CVODE_LIBRARY NAMES sundials_cvodes libsundials_cvodes.so.6
+             DOC "libsundials_cvodes (CVODES of SUNDIALS 6: CVODE with sensitivities)")
 find_library(EXODYN_ARKODE_LIBRARY NAMES sundials_arkode libsundials_arkode.so.5
              DOC "libsundials_arkode (ARKODE 5 of SUNDIALS 6)")
 set(SUNDIALS_FOUND FALSE)

@@ -42,6 +42,7 @@ PACKAGES=(
   python3-numpy     # tools/oracle
   python3-yaml      # the tests that read configs from Python (equations, --print-config)
   python3-matplotlib  # tools/plot.py and its test
+  python3-scipy     # examples/design/optimize_knee.py (L-BFGS-B) and its test
   chromium          # the browser.* tests of exosim animate's viewer (tests/browser); its GIF/PNG export
   ffmpeg            # exosim animate -o run.gif / run.mp4 (docs/viewer.md) and browser.export
   python3-venv      # the Python package's virtual environment (build/venv, docs/python.md)
@@ -74,9 +75,10 @@ if [[ -n "$only" ]]; then
   if [[ "${EXODYN_SKIP_PACKAGES:-0}" == 1 ]] || installed libsundials-dev; then
     PACKAGES+=(libsundials-dev)
   else
-    # libsundials_cvode.so.6 holds every module of CVODE that exosim uses (method bdf, adams);
+    # libsundials_cvodes.so.6 (CVODES: CVODE with forward sensitivities, exosim run
+    # --sensitivity) holds every module of CVODE that exosim uses (method bdf, adams);
     # libsundials_arkode.so.5 ARKODE's, for method erk (cmake/exodynFindCvode.cmake)
-    PACKAGES+=(libsundials-cvode6 libsundials-arkode5)
+    PACKAGES+=(libsundials-cvodes6 libsundials-arkode5)
     cvode_headers=build/_deps/libsundials-dev
   fi
 fi

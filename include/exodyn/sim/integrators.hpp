@@ -92,6 +92,9 @@ class Integrator {
   Integrator& operator=(const Integrator&) = delete;
 
   bool erk() const { return method_ == Method::ERK; }
+  Method method() const { return method_; }
+  /// The integrator memory (CVODE's or ARKODE's), for RunHooks::attach (sensitivity.hpp).
+  void* memory() const { return mem_; }
   const char* name() const { return erk() ? "ARKODE" : "CVODE"; }
 
   /// Creates and configures the integrator; "" on success, else what failed.

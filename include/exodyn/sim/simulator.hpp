@@ -37,6 +37,18 @@ struct SimulationSample {
   double T, V, E, work_in, dissipated;
 };
 
+/// Optional hooks into Simulator::run (minimal, for the forward sensitivities of
+/// sensitivity.hpp; docs/simulation.md §8). Each is called by the run at the point named.
+struct RunHooks {
+  virtual ~RunHooks() = default;
+  /// After the integrator's setup, before the first step: "" or why the run cannot go on.
+  virtual std::string attach(detail::Integrator& integ, SUNContext ctx, N_Vector y) = 0;
+  /// At each node of the work quadrature (integrateWork), after powersAt(t): weight w.
+  virtual void workNode(double t, double w) = 0;
+  /// Before a sample's callback, the system evaluated at t.
+  virtual void sample(double t) = 0;
+};
+
 namespace detail {
 inline std::string num(double v) {
   std::ostringstream s;
@@ -64,6 +76,9 @@ class Simulator {
 
   SimulationSystem& system() { return sys_; }
   const SimulationOptions& options() const { return opt_; }
+  /// Hooks of the next runs (nullptr: none); not owned.
+  void setHooks(RunHooks* hooks) { hooks_ = hooks; }
+  RunHooks* hooks() const { return hooks_; }
   /// Names of the state components: phi_1.., psi_1.., l_i of elastic links, then d-prefixed rates.
   const std::vector<std::string>& stateNames() const { return names_; }
 
@@ -129,6 +144,10 @@ class Simulator {
     {
       const std::string err = integ.setup(opt_, &Simulator::rhsFn, &Simulator::errHandler, this, y.get(), ctx.get());
       if (!err.empty()) return fail(res, err + " " + last_error_, finish);
+    }
+    if (hooks_) {
+      const std::string err = hooks_->attach(integ, ctx.get(), y.get());
+      if (!err.empty()) return fail(res, err, finish);
     }
     integ_ = &integ;
 
@@ -372,6 +391,7 @@ class Simulator {
     const double T = sys_.kinetic(), V = sys_.potential(), E = T + V;
     res.max_energy_residual = std::max(res.max_energy_residual, std::abs(E - E0 - work + diss));
     res.t_final = t;
+    if (hooks_) hooks_->sample(t);
     if (!cb) return true;
     SimulationSample s{t, sys_, T, V, E, work, diss};
     return cb(s);
@@ -398,6 +418,7 @@ class Simulator {
         work += e;
       }
       diss += half * w[k] * sys_.dissipation();
+      if (hooks_) hooks_->workNode(tk, half * w[k]);
     }
   }
 
@@ -461,6 +482,7 @@ class Simulator {
   std::vector<double> scratch_;
   std::string nan_report_, last_error_;
   detail::Integrator* integ_ = nullptr;  ///< during run()
+  RunHooks* hooks_ = nullptr;
 };
 
 }  // namespace sim

@@ -1,0 +1,495 @@
+// exodyn — forward sensitivities of a simulation with SUNDIALS CVODES (docs/simulation.md §8):
+// s_j = ∂x/∂p_j of the trajectory and ∂metric/∂p_j of the work integrals, for model
+// parameters per link, sine parameters of the inputs and initial conditions. Target
+// exodyn::sim (which links CVODES, a superset of CVODE).
+//
+// The sensitivity right-hand side ṡ_j = (∂f/∂x) s_j + ∂f/∂p_j is formed from the analytic
+// derivatives of the inverse dynamics (derivatives.hpp, docs/model.md §14): with Q = ID(q,
+// q̇, q̈; p) (N2) holding on the free rows f, implicit differentiation gives
+//   M_ff δq̈_f = δQ_in,f − (∂ID/∂q δq + ∂ID/∂q̇ δq̇ + M_:p δq̈_p + ∂ID/∂p δp)_f,
+// δq the full direction (s_j on the free coordinates, the signal's ∂Δl/∂p on imposed
+// lengths), so all directions share one factor of M_ff per call.
+#pragma once
+
+#include <cvodes/cvodes.h>
+
+#include <Eigen/Cholesky>
+#include <Eigen/Core>
+
+#include <cmath>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "exodyn/derivatives.hpp"
+#include "exodyn/sim/simulator.hpp"
+
+namespace exodyn {
+namespace sim {
+
+/// One parameter of a sensitivity run.
+struct SensitivityParameter {
+  enum class Kind {
+    Link,     ///< a model parameter of link `link` (rules::LinkParameter)
+    Signal,   ///< a field of the sine (or PD gain) of one input of link `link`
+    Initial,  ///< the initial value of q[coordinate] (rate: of q̇[coordinate])
+  };
+  enum class Input { TorquePhi, TorquePsi, AxialForce, DeltaLength };
+  /// A sine's fields, or a PD motor's gains; `reference`: the field is of a PD motor's
+  /// reference angle rather than of an open-loop signal.
+  enum class Field { Offset, Amplitude, Omega, Phase, Kp, Kd };
+  Kind kind = Kind::Link;
+  int link = 0;  ///< 0-based
+  rules::LinkParameter parameter = rules::kMass;
+  Input input = Input::TorquePhi;
+  Field field = Field::Amplitude;
+  int coordinate = 0;
+  bool rate = false;
+  std::string name;  ///< for messages and columns (exosim: the config's key path)
+
+  static SensitivityParameter linkParameter(int link, rules::LinkParameter p, std::string name) {
+    SensitivityParameter s;
+    s.kind = Kind::Link;
+    s.link = link;
+    s.parameter = p;
+    s.name = std::move(name);
+    return s;
+  }
+  static SensitivityParameter signal(int link, Input in, Field f, std::string name) {
+    SensitivityParameter s;
+    s.kind = Kind::Signal;
+    s.link = link;
+    s.input = in;
+    s.field = f;
+    s.name = std::move(name);
+    return s;
+  }
+  static SensitivityParameter initial(int coordinate, bool rate, std::string name) {
+    SensitivityParameter s;
+    s.kind = Kind::Initial;
+    s.coordinate = coordinate;
+    s.rate = rate;
+    s.name = std::move(name);
+    return s;
+  }
+};
+
+/// ∂(value, rate, acceleration)/∂field of a sine offset + A sin(ω t + φ) at t (the chain
+/// rule of Signal::eval, docs/simulation.md §8.1). Fields Kp, Kd give 0.
+inline void sineFieldDerivative(const Signal& s, SensitivityParameter::Field f, double t, double& dv,
+                                double& dr, double& da) {
+  using F = SensitivityParameter::Field;
+  const double A = s.amplitude, w = s.omega, arg = w * t + s.phase, sn = std::sin(arg), cs = std::cos(arg);
+  dv = dr = da = 0.0;
+  switch (f) {
+    case F::Offset: dv = 1.0; return;
+    case F::Amplitude: dv = sn; dr = w * cs; da = -w * w * sn; return;
+    case F::Phase: dv = A * cs; dr = -A * w * sn; da = -A * w * w * cs; return;
+    case F::Omega:
+      dv = A * t * cs;
+      dr = A * cs - A * w * t * sn;
+      da = -2.0 * A * w * sn - A * w * w * t * cs;
+      return;
+    case F::Kp:
+    case F::Kd: return;
+  }
+}
+
+/// The forward sensitivities of one Simulator's runs: attach with Simulator::setHooks(&s)
+/// (the run must use method bdf). During the run, sample() callbacks see the sensitivities
+/// of the sample (stateSensitivity()); after it, the work metrics' (docs/simulation.md §8).
+class Sensitivity : public RunHooks {
+ public:
+  using Vector = Eigen::VectorXd;
+  using Matrix = Eigen::MatrixXd;
+
+  /// Throws std::invalid_argument naming the parameter or the feature that is not
+  /// supported (joint motors, external forces, a field of a signal that is not a sine, …).
+  Sensitivity(Simulator& sim, std::vector<SensitivityParameter> params)
+      : sim_(sim), sys_(sim.system()), params_(std::move(params)), data_(sys_.model()), dd_(sys_.model()) {
+    const Model& m = sys_.model();
+    const int n = m.nlinks(), nq = m.nq();
+    if (params_.empty()) throw std::invalid_argument("no sensitivity parameter given");
+    for (const Actuator& a : sys_.actuators()) {
+      if (a.kind == Actuator::Kind::JointMotor)
+        throw std::invalid_argument("sensitivities of a run with joint motors are not supported (" +
+                                    linkLabel(a.link, m.link(a.link).name) + " has one: " + a.name + ")");
+      if (a.kind == Actuator::Kind::ExternalForce)
+        throw std::invalid_argument("sensitivities of a run with external forces are not supported (" + a.name + ")");
+    }
+    for (const SensitivityParameter& p : params_) {
+      const std::string where = "sensitivity parameter '" + p.name + "': ";
+      if (p.kind == SensitivityParameter::Kind::Initial) {
+        if (p.coordinate < 0 || p.coordinate >= nq) throw std::invalid_argument(where + "no such coordinate");
+        bool free = false;
+        for (int r : sys_.freeCoordinates()) free = free || r == p.coordinate;
+        if (!free)
+          throw std::invalid_argument(where + "the coordinate is imposed (a prescribed or rigid length): its initial "
+                                              "value is not a parameter of the run");
+        continue;
+      }
+      if (p.link < 0 || p.link >= n) throw std::invalid_argument(where + "no such link");
+      if (p.kind == SensitivityParameter::Kind::Link) {
+        uses_link_params_ = true;
+        continue;
+      }
+      const LinkInputs& in = sys_.inputs()[static_cast<std::size_t>(p.link)];
+      using I = SensitivityParameter::Input;
+      using F = SensitivityParameter::Field;
+      if (p.input == I::DeltaLength && !(sys_.prescribed(p.link) && !sys_.rigid(p.link)))
+        throw std::invalid_argument(where + "the link's length is not prescribed");
+      if ((p.input == I::AxialForce) && sys_.prescribed(p.link))
+        throw std::invalid_argument(where + "the link's length is imposed: its axial force is not used");
+      const Torque* tq = p.input == I::TorquePhi ? &in.torque_phi : p.input == I::TorquePsi ? &in.torque_psi : nullptr;
+      if (p.field == F::Kp || p.field == F::Kd) {
+        if (!tq || tq->kind != Torque::Kind::PD) throw std::invalid_argument(where + "the input is not a PD motor");
+        continue;
+      }
+      if (signalOf(p).kind != Signal::Kind::Sine)
+        throw std::invalid_argument(where + "the signal is not a sine (only a sine's offset, amplitude, omega and "
+                                            "phase are parameters)");
+    }
+    const int np = static_cast<int>(params_.size());
+    dq_.setZero(nq, np);
+    dqd_.setZero(nq, np);
+    dqdd_.setZero(nq, np);
+    rhs_.setZero(sys_.nfree(), np);
+    Mff_.setZero(sys_.nfree(), sys_.nfree());
+    llt_.compute(Matrix::Identity(sys_.nfree(), sys_.nfree()));
+    dwork_.setZero(np);
+    dpos_.setZero(static_cast<Eigen::Index>(sys_.actuators().size()), np);
+    dneg_.setZero(static_cast<Eigen::Index>(sys_.actuators().size()), np);
+    scratch_.resize(static_cast<std::size_t>(sys_.nstate()));
+  }
+  ~Sensitivity() override { release(); }
+  Sensitivity(const Sensitivity&) = delete;
+  Sensitivity& operator=(const Sensitivity&) = delete;
+
+  const std::vector<SensitivityParameter>& parameters() const { return params_; }
+  int nparams() const { return static_cast<int>(params_.size()); }
+
+  /// At a sample (in the Simulator's callback): ∂q/∂p_j and ∂q̇/∂p_j of the full
+  /// coordinates (3n × np; imposed lengths by their signal).
+  const Matrix& dq() const { return dq_; }
+  const Matrix& dqd() const { return dqd_; }
+  /// After the run: ∂W_in/∂p_j, and per actuator (rows in actuator order) ∂W⁺/∂p_j, ∂W⁻/∂p_j.
+  const Vector& dWorkIn() const { return dwork_; }
+  const Matrix& dPositiveWork() const { return dpos_; }
+  const Matrix& dNegativeWork() const { return dneg_; }
+
+  // ---- RunHooks --------------------------------------------------------------------------
+
+  std::string attach(detail::Integrator& integ, SUNContext ctx, N_Vector y) override {
+    release();
+    dwork_.setZero();
+    dpos_.setZero();
+    dneg_.setZero();
+    if (integ.method() != SimulationOptions::Method::BDF)
+      return "sensitivities need method bdf (CVODES with a Newton solver), not " +
+             std::string(integrationMethodName(integ.method()));
+    mem_ = integ.memory();
+    const int np = nparams(), ns = sys_.nstate(), nf = sys_.nfree();
+    yS_ = N_VCloneVectorArray(np, y);
+    if (!yS_) return "N_VCloneVectorArray failed";
+    for (int j = 0; j < np; ++j) {
+      double* s = N_VGetArrayPointer(yS_[j]);
+      for (int k = 0; k < ns; ++k) s[k] = 0.0;
+      const SensitivityParameter& p = params_[static_cast<std::size_t>(j)];
+      if (p.kind != SensitivityParameter::Kind::Initial) continue;
+      for (int k = 0; k < nf; ++k)
+        if (sys_.freeCoordinates()[static_cast<std::size_t>(k)] == p.coordinate) s[p.rate ? nf + k : k] = 1.0;
+    }
+    (void)ctx;
+    pbar_.assign(static_cast<std::size_t>(np), 1.0);
+    for (int j = 0; j < np; ++j) {
+      const double v = std::abs(value(params_[static_cast<std::size_t>(j)]));
+      if (v > 0 && std::isfinite(v)) pbar_[static_cast<std::size_t>(j)] = v;
+    }
+    int flag = CVodeSensInit(mem_, np, CV_STAGGERED, &Sensitivity::sensRhs, yS_);
+    if (flag == 0) flag = CVodeSetSensParams(mem_, nullptr, pbar_.data(), nullptr);
+    if (flag == 0) flag = CVodeSensEEtolerances(mem_);
+    if (flag == 0) flag = CVodeSetSensErrCon(mem_, SUNTRUE);
+    if (flag != 0) return "CVODES sensitivity setup failed: " + integ.flagName(flag);
+    t0_ = sim_.options().t_start;
+    have_stepped_ = false;
+    return "";
+  }
+
+  void workNode(double t, double w) override {
+    const Eigen::Index na = static_cast<Eigen::Index>(sys_.actuators().size());
+    if (na == 0) return;
+    if (!sensAt(t)) return;
+    // powersAt left (q, q̇) (and q̈ with prescribed lengths) at (t, y) in the system.
+    // A prescribed length's force F_p needs δq̈ (powersAt evaluated q̈ for it).
+    if (sys_.powersNeedRhs() && !directions(t)) return;
+    sys_.actuatorOutputs();
+    const Vector& P = sys_.actuatorPowers();
+    for (Eigen::Index a = 0; a < na; ++a) {
+      const Actuator& act = sys_.actuators()[static_cast<std::size_t>(a)];
+      for (int j = 0; j < nparams(); ++j) {
+        const double dP = powerDerivative(act, a, j, t);
+        // ∫ max(P, 0) dt: the derivative is ∫ [P > 0] ∂P/∂p dt, node by node (§8.2).
+        (P[a] > 0 ? dpos_(a, j) : dneg_(a, j)) += w * dP;
+        dwork_[j] += w * dP;
+      }
+    }
+  }
+
+  void sample(double t) override {
+    if (!sensAt(t)) {
+      dq_.setConstant(std::numeric_limits<double>::quiet_NaN());
+      dqd_ = dq_;
+      return;
+    }
+    // dq_, dqd_ now hold the sample's full directions (sensAt).
+  }
+
+  /// The sensitivity right-hand side at (t, y) for the directions S (ns × np, column-major)
+  /// into Sdot: ṡ_j = [δq̇_f; δq̈_f]. For tests and benchmarks; returns false if M_ff is not
+  /// positive definite.
+  bool sensitivityRhs(double t, const double* y, const double* S, double* Sdot) {
+    const int ns = sys_.nstate(), np = nparams();
+    if (!sys_.rhs(t, y, scratch_.data())) return false;
+    s_ptr_.assign(static_cast<std::size_t>(np), nullptr);
+    for (int j = 0; j < np; ++j) s_ptr_[static_cast<std::size_t>(j)] = S + static_cast<std::ptrdiff_t>(j) * ns;
+    loadDirections(t);
+    if (!directions(t)) return false;
+    const int nf = sys_.nfree();
+    for (int j = 0; j < np; ++j)
+      for (int k = 0; k < nf; ++k) {
+        const int r = sys_.freeCoordinates()[static_cast<std::size_t>(k)];
+        Sdot[j * ns + k] = dqd_(r, j);
+        Sdot[j * ns + nf + k] = dqdd_(r, j);
+      }
+    return true;
+  }
+
+ private:
+  using Par = SensitivityParameter;
+
+  const Signal& signalOf(const SensitivityParameter& p) const {
+    const LinkInputs& in = sys_.inputs()[static_cast<std::size_t>(p.link)];
+    switch (p.input) {
+      case Par::Input::TorquePhi: return in.torque_phi.signal;
+      case Par::Input::TorquePsi: return in.torque_psi.signal;
+      case Par::Input::AxialForce: return in.axial_force;
+      case Par::Input::DeltaLength: return in.delta_length;
+    }
+    return in.axial_force;
+  }
+
+  /// The parameter's current value (for CVODES' scaling pbar).
+  double value(const SensitivityParameter& p) const {
+    if (p.kind == Par::Kind::Initial) return 0.0;
+    if (p.kind == Par::Kind::Link) {
+      const Link& L = sys_.model().link(p.link);
+      const double v[] = {L.mass, L.inertia, L.com_ratio, L.rest_length, L.stiffness, L.damping};
+      return v[static_cast<int>(p.parameter)];
+    }
+    const LinkInputs& in = sys_.inputs()[static_cast<std::size_t>(p.link)];
+    const Torque& tq = p.input == Par::Input::TorquePhi ? in.torque_phi : in.torque_psi;
+    const Signal& s = signalOf(p);
+    switch (p.field) {
+      case Par::Field::Offset: return s.offset;
+      case Par::Field::Amplitude: return s.amplitude;
+      case Par::Field::Omega: return s.omega;
+      case Par::Field::Phase: return s.phase;
+      case Par::Field::Kp: return tq.kp;
+      case Par::Field::Kd: return tq.kd;
+    }
+    return 0.0;
+  }
+
+  void release() {
+    if (yS_) N_VDestroyVectorArray(yS_, nparams());
+    yS_ = nullptr;
+  }
+
+  /// The sensitivities at t from CVODES (S0 at the start) into s_ptr_, then the full
+  /// directions' positions and rates (dq_, dqd_) at t.
+  bool sensAt(double t) {
+    if (!yS_) return false;
+    if (t != t0_ || have_stepped_) {
+      if (CVodeGetSensDky(mem_, t, 0, yS_) != CV_SUCCESS) {
+        if (t != t0_) return false;
+      } else {
+        have_stepped_ = true;
+      }
+    }
+    s_ptr_.assign(static_cast<std::size_t>(nparams()), nullptr);
+    for (int j = 0; j < nparams(); ++j) s_ptr_[static_cast<std::size_t>(j)] = N_VGetArrayPointer(yS_[j]);
+    loadDirections(t);
+    return true;
+  }
+
+  /// dq_, dqd_ (and dqdd_ of the imposed rows) from s_ptr_ and the signals at t.
+  void loadDirections(double t) {
+    const Model& m = sys_.model();
+    const int nf = sys_.nfree();
+    for (int j = 0; j < nparams(); ++j) {
+      const double* s = s_ptr_[static_cast<std::size_t>(j)];
+      const SensitivityParameter& p = params_[static_cast<std::size_t>(j)];
+      for (int k = 0; k < nf; ++k) {
+        const int r = sys_.freeCoordinates()[static_cast<std::size_t>(k)];
+        dq_(r, j) = s[k];
+        dqd_(r, j) = s[nf + k];
+      }
+      for (int i : sys_.prescribedLinks()) {
+        const int r = m.idxLength(i);
+        double dv = 0, dr = 0, da = 0;
+        if (p.kind == Par::Kind::Signal && p.link == i && p.input == Par::Input::DeltaLength)
+          sineFieldDerivative(sys_.inputs()[static_cast<std::size_t>(i)].delta_length, p.field, t, dv, dr, da);
+        if (p.kind == Par::Kind::Link && p.link == i && p.parameter == rules::kRestLength) dv = 1.0;
+        dq_(r, j) = dv;
+        dqd_(r, j) = dr;
+        dqdd_(r, j) = da;
+      }
+    }
+  }
+
+  /// ∂Q_in/∂p_j (direct) + ∂Q_in/∂q δq + ∂Q_in/∂q̇ δq̇ of the input on row `row` of link i
+  /// (the torques on φ, ψ and the axial force; 0 on imposed rows).
+  double inputDerivative(int j, int i, int coord, double t) const {
+    const Model& m = sys_.model();
+    const LinkInputs& in = sys_.inputs()[static_cast<std::size_t>(i)];
+    const SensitivityParameter& p = params_[static_cast<std::size_t>(j)];
+    const int row = coord == 0 ? m.idxPhi(i) : coord == 1 ? m.idxPsi(i) : m.idxLength(i);
+    double d = 0.0;
+    if (coord < 2) {
+      const Torque& tq = coord == 0 ? in.torque_phi : in.torque_psi;
+      const Par::Input mine = coord == 0 ? Par::Input::TorquePhi : Par::Input::TorquePsi;
+      const bool own = p.kind == Par::Kind::Signal && p.link == i && p.input == mine;
+      if (tq.kind == Torque::Kind::PD) {
+        // M = kp (ref − q) + kd (ref' − q̇) (docs/simulation.md §2.3).
+        double v = 0, r = 0, a = 0;
+        tq.signal.eval(t, v, r, a);
+        d -= tq.kp * dq_(row, j) + tq.kd * dqd_(row, j);
+        if (own) {
+          if (p.field == Par::Field::Kp) d += v - sys_.q()[row];
+          else if (p.field == Par::Field::Kd) d += r - sys_.qd()[row];
+          else {
+            double dv = 0, dr = 0, da = 0;
+            sineFieldDerivative(tq.signal, p.field, t, dv, dr, da);
+            d += tq.kp * dv + tq.kd * dr;
+          }
+        }
+      } else if (own) {
+        double dv = 0, dr = 0, da = 0;
+        sineFieldDerivative(tq.signal, p.field, t, dv, dr, da);
+        d += dv;
+      }
+      return d;
+    }
+    if (sys_.prescribed(i)) return 0.0;
+    if (p.kind == Par::Kind::Signal && p.link == i && p.input == Par::Input::AxialForce) {
+      double dv = 0, dr = 0, da = 0;
+      sineFieldDerivative(in.axial_force, p.field, t, dv, dr, da);
+      d += dv;
+    }
+    return d;
+  }
+
+  /// ∂ID/∂p_j on every row (the link-parameter column of dtau_dp; 0 for a prescribed link's
+  /// spring and damper, which the run removes).
+  double idParameter(int row, int j) const {
+    const SensitivityParameter& p = params_[static_cast<std::size_t>(j)];
+    if (p.kind != Par::Kind::Link) return 0.0;
+    if (sys_.prescribed(p.link) &&
+        (p.parameter == rules::kStiffness || p.parameter == rules::kDamping))
+      return 0.0;
+    return dd_.dtau_dp(row, parameterIndex(sys_.model(), p.link, p.parameter));
+  }
+
+  /// With (q, q̇, q̈) of the system at t and dq_, dqd_ loaded: δq̈ of every direction into
+  /// dqdd_ (free rows; the imposed rows are the signal's), through the derivatives of the
+  /// inverse dynamics at q̈ and one Cholesky factor of M_ff.
+  /// Returns false if M_ff is not positive definite.
+  bool directions(double t) {
+    const Model& m = sys_.model();
+    const int nf = sys_.nfree(), np = nparams();
+    computeInverseDynamicsDerivatives(m, data_, dd_, sys_.q(), sys_.qd(), sys_.qdd());
+    if (uses_link_params_) computeInverseDynamicsParameterDerivatives(m, data_, dd_, sys_.q(), sys_.qd(), sys_.qdd());
+    for (int a = 0; a < nf; ++a) {
+      const int ra = sys_.freeCoordinates()[static_cast<std::size_t>(a)];
+      for (int b = 0; b < nf; ++b) Mff_(a, b) = data_.M(ra, sys_.freeCoordinates()[static_cast<std::size_t>(b)]);
+    }
+    llt_.compute(Mff_);
+    if (llt_.info() != Eigen::Success) return false;
+    // Residual of the free rows: δQ_in − ∂ID/∂q δq − ∂ID/∂q̇ δq̇ − M_:p δq̈_p − ∂ID/∂p.
+    for (int a = 0; a < nf; ++a) {
+      const int ra = sys_.freeCoordinates()[static_cast<std::size_t>(a)];
+      const int link = ra % m.nlinks(), coord = ra / m.nlinks();
+      for (int j = 0; j < np; ++j) {
+        double r = inputDerivative(j, link, coord, t) - dd_.dtau_dq.row(ra).dot(dq_.col(j)) -
+                   dd_.dtau_dv.row(ra).dot(dqd_.col(j)) - idParameter(ra, j);
+        for (int i : sys_.prescribedLinks()) r -= data_.M(ra, m.idxLength(i)) * dqdd_(m.idxLength(i), j);
+        rhs_(a, j) = r;
+      }
+    }
+    llt_.solveInPlace(rhs_);
+    for (int j = 0; j < np; ++j)
+      for (int a = 0; a < nf; ++a) dqdd_(sys_.freeCoordinates()[static_cast<std::size_t>(a)], j) = rhs_(a, j);
+    return true;
+  }
+
+  /// ∂P_a/∂p_j of actuator a at the system's state, dq_ … loaded (and dqdd_ for a prescribed
+  /// length's force): P = f q̇_c, f the input or, for an imposed length, F_p = ID_p − Q_p.
+  double powerDerivative(const Actuator& act, Eigen::Index a, int j, double t) const {
+    const Model& m = sys_.model();
+    const int c = act.coordinate;
+    const double f = sys_.actuatorForces()[a], v = sys_.qd()[c];
+    double df = 0.0;
+    if (act.kind == Actuator::Kind::PrescribedLength) {
+      df = dd_.dtau_dq.row(c).dot(dq_.col(j)) + dd_.dtau_dv.row(c).dot(dqd_.col(j)) +
+           data_.M.row(c).dot(dqdd_.col(j)) + idParameter(c, j);
+    } else {
+      const int coord = act.kind == Actuator::Kind::TorquePhi ? 0 : act.kind == Actuator::Kind::TorquePsi ? 1 : 2;
+      df = inputDerivative(j, act.link, coord, t);
+    }
+    (void)m;
+    return df * v + f * dqd_(c, j);
+  }
+
+  static int sensRhs(int Ns, double t, N_Vector y, N_Vector, N_Vector* yS, N_Vector* ySdot, void* user, N_Vector,
+                     N_Vector) {
+    auto* sim = static_cast<Simulator*>(user);
+    auto* self = static_cast<Sensitivity*>(sim->hooks());
+    SimulationSystem& sys = self->sys_;
+    if (!sys.rhs(t, N_VGetArrayPointer(y), self->scratch_.data())) return 1;
+    self->s_ptr_.assign(static_cast<std::size_t>(Ns), nullptr);
+    for (int j = 0; j < Ns; ++j) self->s_ptr_[static_cast<std::size_t>(j)] = N_VGetArrayPointer(yS[j]);
+    self->loadDirections(t);
+    if (!self->directions(t)) return 1;
+    const int nf = sys.nfree();
+    for (int j = 0; j < Ns; ++j) {
+      double* sd = N_VGetArrayPointer(ySdot[j]);
+      for (int k = 0; k < nf; ++k) {
+        const int r = sys.freeCoordinates()[static_cast<std::size_t>(k)];
+        sd[k] = self->dqd_(r, j);
+        sd[nf + k] = self->dqdd_(r, j);
+        if (!std::isfinite(sd[k]) || !std::isfinite(sd[nf + k])) return -1;
+      }
+    }
+    return 0;
+  }
+
+  Simulator& sim_;
+  SimulationSystem& sys_;
+  std::vector<SensitivityParameter> params_;
+  Data data_;
+  DerivativeData dd_;
+  bool uses_link_params_ = false;
+  void* mem_ = nullptr;
+  N_Vector* yS_ = nullptr;
+  std::vector<double> pbar_, scratch_;
+  std::vector<const double*> s_ptr_;
+  double t0_ = 0.0;
+  bool have_stepped_ = false;
+  Matrix dq_, dqd_, dqdd_, rhs_, Mff_;
+  Eigen::LLT<Matrix> llt_;
+  Vector dwork_;
+  Matrix dpos_, dneg_;
+};
+
+}  // namespace sim
+}  // namespace exodyn

@@ -1,0 +1,241 @@
+// Forward sensitivities of a run (sim/sensitivity.hpp, docs/simulation.md §8), checked
+// against central finite differences that share none of its code: the sensitivity
+// right-hand side (J s_j + ∂f/∂p_j) against the total directional difference of the plain
+// right-hand side of systems built with p ± h, at random states and directions; and the
+// whole run's final state and work against the difference of two runs at tight tolerances.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "exodyn/sim/sensitivity.hpp"
+#include "test_support.hpp"
+
+namespace {
+
+using exodyn::LinkInputs;
+using exodyn::Signal;
+using exodyn::Torque;
+using namespace exodyn::rules;
+using exodyn::sim::SensitivityParameter;
+using Par = SensitivityParameter;
+
+/// A three-link chain: link 1 elastic with a sine torque and a sine axial force, link 2
+/// prescribed Δl(t) with PD motors, link 3 elastic and free.
+struct Setup {
+  exodyn::Model model;
+  std::vector<LinkInputs> inputs;
+  Eigen::VectorXd q0, qd0;
+};
+
+Setup makeSetup() {
+  Setup s;
+  s.model = exotest::makeModel(exotest::chainParents(3), 5);
+  s.inputs.resize(3);
+  s.inputs[0].torque_phi = Torque::open(Signal::sine(0.2, 1.5, 3.0, 0.4));
+  s.inputs[0].axial_force = Signal::sine(0.0, 20.0, 7.0, 0.1);
+  s.inputs[1].length_mode = exodyn::LengthMode::Prescribed;
+  s.inputs[1].delta_length = Signal::sine(0.0, 0.01, 4.0, -0.6);
+  s.inputs[1].torque_phi = Torque::pd(Signal::sine(0.5, 0.3, 2.0, 0.0), 30.0, 2.0);
+  s.inputs[1].torque_psi = Torque::pd(Signal::constant(-0.3), 20.0, 1.5);
+  const auto st = exotest::randomState(s.model, 11);
+  s.q0 = st.q;
+  s.qd0 = 0.3 * st.qd;
+  for (int i = 0; i < 3; ++i) {
+    s.q0[s.model.idxPsi(i)] *= 0.5;
+    s.q0[s.model.idxLength(i)] = s.model.link(i).rest_length * 1.001;
+  }
+  return s;
+}
+
+std::vector<Par> parameters(const exodyn::Model& m) {
+  return {Par::linkParameter(0, kStiffness, "k1"),
+          Par::linkParameter(2, kMass, "m3"),
+          Par::linkParameter(1, kRestLength, "l0_2"),
+          Par::linkParameter(0, kComRatio, "n1"),
+          Par::signal(1, Par::Input::DeltaLength, Par::Field::Amplitude, "dl_A"),
+          Par::signal(0, Par::Input::TorquePhi, Par::Field::Phase, "Mphi_phase"),
+          Par::signal(0, Par::Input::AxialForce, Par::Field::Omega, "F_omega"),
+          Par::signal(1, Par::Input::TorquePhi, Par::Field::Kp, "kp"),
+          Par::signal(1, Par::Input::TorquePhi, Par::Field::Offset, "ref_offset"),
+          Par::initial(m.idxPsi(2), false, "psi3_0")};
+}
+
+/// The setup with parameter p moved by h (independently of sensitivity.hpp).
+Setup perturbed(const Par& p, double h) {
+  Setup s = makeSetup();
+  if (p.kind == Par::Kind::Link) {
+    exodyn::Link L = s.model.link(p.link);
+    double* v[] = {&L.mass, &L.inertia, &L.com_ratio, &L.rest_length, &L.stiffness, &L.damping};
+    *v[static_cast<int>(p.parameter)] += h;
+    s.model.setLink(p.link, L);
+    return s;
+  }
+  if (p.kind == Par::Kind::Initial) {
+    (p.rate ? s.qd0 : s.q0)[p.coordinate] += h;
+    return s;
+  }
+  LinkInputs& in = s.inputs[static_cast<std::size_t>(p.link)];
+  Torque* tq = p.input == Par::Input::TorquePhi ? &in.torque_phi : p.input == Par::Input::TorquePsi ? &in.torque_psi : nullptr;
+  Signal& sig = tq ? tq->signal : p.input == Par::Input::AxialForce ? in.axial_force : in.delta_length;
+  switch (p.field) {
+    case Par::Field::Offset: sig.offset += h; break;
+    case Par::Field::Amplitude: sig.amplitude += h; break;
+    case Par::Field::Omega: sig.omega += h; break;
+    case Par::Field::Phase: sig.phase += h; break;
+    case Par::Field::Kp: tq->kp += h; break;
+    case Par::Field::Kd: tq->kd += h; break;
+  }
+  return s;
+}
+
+exodyn::sim::SimulationOptions tight(double t_end) {
+  exodyn::sim::SimulationOptions o;
+  o.t_end = t_end;
+  o.dt_out = t_end / 4;
+  o.rtol = 1e-11;
+  o.atol = 1e-13;
+  return o;
+}
+
+}  // namespace
+
+TEST_CASE("sensitivity right-hand side against finite differences of the right-hand side", "[sim][sensitivity]") {
+  const Setup base = makeSetup();
+  exodyn::sim::Simulator sim(base.model, base.inputs, tight(1.0));
+  const std::vector<Par> params = parameters(sim.system().model());
+  exodyn::sim::Sensitivity sens(sim, params);
+  auto& sys = sim.system();
+  const int ns = sys.nstate(), np = static_cast<int>(params.size());
+  std::mt19937 gen(3);
+  std::uniform_real_distribution<double> U(-1.0, 1.0);
+  for (int trial = 0; trial < 4; ++trial) {
+    const double t = 0.3 + 0.5 * trial;
+    std::vector<double> y(static_cast<std::size_t>(ns)), S(static_cast<std::size_t>(ns * np)),
+        Sdot(static_cast<std::size_t>(ns * np));
+    Eigen::VectorXd q = base.q0, qd = base.qd0;
+    for (int k = 0; k < q.size(); ++k) {
+      q[k] += 0.05 * U(gen);
+      qd[k] += 0.2 * U(gen);
+    }
+    sys.packState(q, qd, y.data());
+    for (double& v : S) v = U(gen);
+    REQUIRE(sens.sensitivityRhs(t, y.data(), S.data(), Sdot.data()));
+    for (int j = 0; j < np; ++j) {
+      // Total derivative of f(t, y + ε s_j; p + ε e_j): systems at p ± h, states y ± h s_j.
+      const double h = 1e-6;
+      std::vector<double> fp(static_cast<std::size_t>(ns)), fm(static_cast<std::size_t>(ns)), yp = y, ym = y;
+      const Par& p = params[static_cast<std::size_t>(j)];
+      const double* s = S.data() + j * ns;
+      // An initial-condition parameter leaves f alone; its direction is s_j alone.
+      for (int k = 0; k < ns; ++k) {
+        yp[static_cast<std::size_t>(k)] += h * s[k];
+        ym[static_cast<std::size_t>(k)] -= h * s[k];
+      }
+      const Setup sp = perturbed(p, p.kind == Par::Kind::Initial ? 0.0 : h),
+                  sm = perturbed(p, p.kind == Par::Kind::Initial ? 0.0 : -h);
+      exodyn::sim::SimulationSystem a(sp.model, sp.inputs), b(sm.model, sm.inputs);
+      REQUIRE(a.rhs(t, yp.data(), fp.data()));
+      REQUIRE(b.rhs(t, ym.data(), fm.data()));
+      double scale = 1.0, err = 0.0;
+      for (int k = 0; k < ns; ++k) {
+        const double fd = (fp[static_cast<std::size_t>(k)] - fm[static_cast<std::size_t>(k)]) / (2 * h);
+        scale = std::max(scale, std::abs(fd));
+        err = std::max(err, std::abs(fd - Sdot[static_cast<std::size_t>(j * ns + k)]));
+      }
+      INFO("parameter " << p.name << " at t = " << t);
+      CHECK(err / scale < 1e-6);
+    }
+  }
+}
+
+TEST_CASE("sensitivities of a run against finite differences of two runs", "[sim][sensitivity]") {
+  const Setup base = makeSetup();
+  const double t_end = 0.6;
+  exodyn::sim::Simulator sim(base.model, base.inputs, tight(t_end));
+  const std::vector<Par> params = parameters(sim.system().model());
+  exodyn::sim::Sensitivity sens(sim, params);
+  sim.setHooks(&sens);
+  Eigen::MatrixXd dq_end, dqd_end;
+  const auto res = sim.run(base.q0, base.qd0, [&](const exodyn::sim::SimulationSample&) {
+    dq_end = sens.dq();
+    dqd_end = sens.dqd();
+    return true;
+  });
+  REQUIRE(res.status == exodyn::sim::SimulationStatus::Completed);
+  for (std::size_t j = 0; j < params.size(); ++j) {
+    const Par& p = params[j];
+    // FD steps: 1e-4 relative for the state and W_in (the runs' rtol 1e-11 makes their
+    // noise ~1e-7 of it); 1e-3 for the positive work W⁺, whose quadrature of max(P, 0) is
+    // first order where P changes sign (a step-size-dependent error that the difference
+    // of two runs with different steps divides by 2h).
+    const double scale = p.kind == Par::Kind::Link && p.parameter == kStiffness ? sim.system().model().link(0).stiffness : 1.0;
+    struct Ends {
+      Eigen::VectorXd q, qd;
+      double work = 0;
+      std::vector<exodyn::sim::ActuatorWork> aw;
+    };
+    auto runAt = [&](double h) {
+      Ends e;
+      const Setup s = perturbed(p, h);
+      exodyn::sim::Simulator other(s.model, s.inputs, tight(t_end));
+      const auto r = other.run(s.q0, s.qd0, [&](const exodyn::sim::SimulationSample& x) {
+        e.q = x.system.q();
+        e.qd = x.system.qd();
+        return true;
+      });
+      REQUIRE(r.status == exodyn::sim::SimulationStatus::Completed);
+      e.work = r.work_in;
+      e.aw = r.work;
+      return e;
+    };
+    INFO("parameter " << p.name);
+    const Eigen::Index c = static_cast<Eigen::Index>(j);
+    {
+      const double h = 1e-4 * scale;
+      const Ends a = runAt(h), b = runAt(-h);
+      const Eigen::VectorXd fd_q = (a.q - b.q) / (2 * h), fd_qd = (a.qd - b.qd) / (2 * h);
+      CHECK((fd_q - dq_end.col(c)).norm() <= 1e-4 * std::max(1.0, fd_q.norm()));
+      CHECK((fd_qd - dqd_end.col(c)).norm() <= 2e-4 * std::max(1.0, fd_qd.norm()));
+      const double fd_w = (a.work - b.work) / (2 * h);
+      CHECK(std::abs(fd_w - sens.dWorkIn()[c]) <= 1e-5 * std::max(1.0, std::abs(fd_w)));
+      for (std::size_t k = 0; k < a.aw.size(); ++k) {  // the net work of each actuator: smooth
+        const double net = (a.aw[k].positive + a.aw[k].negative - b.aw[k].positive - b.aw[k].negative) / (2 * h);
+        const Eigen::Index r = static_cast<Eigen::Index>(k);
+        INFO("actuator " << a.aw[k].name);
+        CHECK(std::abs(net - sens.dPositiveWork()(r, c) - sens.dNegativeWork()(r, c)) <= 1e-5 * std::max(1.0, std::abs(net)));
+      }
+    }
+    {
+      const double h = 1e-3 * scale;
+      const Ends a = runAt(h), b = runAt(-h);
+      for (std::size_t k = 0; k < a.aw.size(); ++k) {
+        const double fp = (a.aw[k].positive - b.aw[k].positive) / (2 * h);
+        INFO("actuator " << a.aw[k].name);
+        CHECK(std::abs(fp - sens.dPositiveWork()(static_cast<Eigen::Index>(k), c)) <= 0.1 * std::max(0.1, std::abs(fp)));
+      }
+    }
+  }
+}
+
+TEST_CASE("sensitivities refuse what they cannot carry", "[sim][sensitivity]") {
+  const Setup base = makeSetup();
+  exodyn::sim::Simulator sim(base.model, base.inputs, tight(1.0));
+  using exodyn::sim::Sensitivity;
+  // The axial force of a prescribed link, a table's field, PD gains of an open-loop torque.
+  CHECK_THROWS_WITH(Sensitivity(sim, {Par::signal(1, Par::Input::AxialForce, Par::Field::Amplitude, "x")}),
+                    Catch::Contains("imposed"));
+  CHECK_THROWS_WITH(Sensitivity(sim, {Par::signal(0, Par::Input::TorquePhi, Par::Field::Kp, "x")}),
+                    Catch::Contains("not a PD motor"));
+  CHECK_THROWS_WITH(Sensitivity(sim, {Par::signal(1, Par::Input::TorquePsi, Par::Field::Amplitude, "x")}),
+                    Catch::Contains("not a sine"));
+  CHECK_THROWS_WITH(Sensitivity(sim, {Par::initial(base.model.idxLength(1), false, "x")}),
+                    Catch::Contains("imposed"));
+  std::vector<LinkInputs> motor = base.inputs;
+  motor[2].joint_motor[0] = Torque::open(Signal::constant(1.0));
+  exodyn::sim::Simulator with_motor(base.model, motor, tight(1.0));
+  CHECK_THROWS_WITH(Sensitivity(with_motor, {Par::linkParameter(0, kMass, "m")}),
+                    Catch::Contains("joint motors"));
+}
