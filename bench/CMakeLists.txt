@@ -86,6 +86,9 @@ if(TARGET exodyn_sim)
   # the three-link run (bdf_end_only, adams) only rerun the same model and are left out.
   exodyn_add_benchmark(exodyn_bench_simulation SOURCES bench_simulation.cpp LIBS exodyn::sim
                        FILTER "^(sim/three_link/bdf|sim/tree12/bdf|rhs/.*)$")
+  # Forward sensitivities (sim/sensitivity.hpp): a run without and with 2 and 4 parameters,
+  # side by side (~3 s).
+  exodyn_add_benchmark(exodyn_bench_sensitivity SOURCES bench_sensitivity.cpp LIBS exodyn::sim)
 else()
   message(STATUS "exodyn bench: exodyn::sim is not built (EXODYN_WITH_SIM=OFF): "
                  "exodyn_bench_simulation skipped")

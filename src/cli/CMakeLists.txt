@@ -64,7 +64,7 @@ target_compile_features(exosim_core PUBLIC cxx_std_17)
 target_compile_options(exosim_core PRIVATE ${EXOSIM_WARNINGS})
 
 if(TARGET exodyn::sim)
-  add_library(exosim_run STATIC run_core.cpp sweep_run.cpp)
+  add_library(exosim_run STATIC run_core.cpp run_sensitivity.cpp sweep_run.cpp)
   target_link_libraries(exosim_run PUBLIC exosim_core exodyn::sim)
   target_compile_options(exosim_run PRIVATE ${EXOSIM_WARNINGS})
 endif()

@@ -11,6 +11,7 @@
 #include <iostream>
 #include <memory>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -29,6 +30,7 @@
 #include "output_file.hpp"
 #include "output_formats.hpp"
 #include "run_core.hpp"
+#include "run_sensitivity.hpp"
 #include "signals.hpp"
 #include "terminal_line.hpp"
 #include "eval.hpp"
@@ -90,6 +92,7 @@ struct RunArgs {
   std::string format;  ///< "" : from the output's extension
   std::string html;    ///< --html: the viewer of the run (docs/viewer.md)
   std::string max_output;  ///< --max-output SIZE ("": kDefaultMaxOutput)
+  std::vector<std::string> sensitivity;  ///< --sensitivity KEY (repeatable)
   bool quiet = false;
 };
 
@@ -148,7 +151,37 @@ int runRun(const RunArgs& args) {
   const bool to_terminal = (args.output == "-" || args.summary == "-") && ::isatty(1);
 
   exodyn::sim::Simulator sim = makeSimulator(cfg, signalFlag());
-  const std::unique_ptr<TrajectoryWriter> writer = makeTrajectoryWriter(*format, trajectoryColumns(sim.system()));
+  // --sensitivity: the parameters, refused (exit 2) when not supported (docs/config.md,
+  // "Sensitivities"; docs/simulation.md 8).
+  std::vector<SensitivityKey> sens_keys;
+  for (const std::string& key : args.sensitivity) {
+    const std::optional<SensitivityKey> k = sensitivityKey(cfg, key, &error);
+    if (!k) {
+      std::cerr << cfg.source << ": --sensitivity " << error << '\n';
+      return kExitUsage;
+    }
+    sens_keys.push_back(*k);
+  }
+  std::unique_ptr<exodyn::sim::Sensitivity> sens;
+  if (!sens_keys.empty()) {
+    if (cfg.simulation.method != exodyn::sim::SimulationOptions::Method::BDF) {
+      std::cerr << cfg.source << ": --sensitivity needs simulation.method bdf (CVODES), not "
+                << exodyn::sim::integrationMethodName(cfg.simulation.method) << '\n';
+      return kExitUsage;
+    }
+    std::vector<exodyn::sim::SensitivityParameter> params;
+    for (const SensitivityKey& k : sens_keys) params.push_back(k.parameter);
+    try {
+      sens = std::make_unique<exodyn::sim::Sensitivity>(sim, std::move(params));
+    } catch (const std::invalid_argument& e) {
+      std::cerr << cfg.source << ": --sensitivity: " << e.what() << '\n';
+      return kExitUsage;
+    }
+    sim.setHooks(sens.get());
+  }
+  std::vector<std::string> columns = trajectoryColumns(sim.system());
+  for (const std::string& c : sensitivityColumns(cfg, sens_keys)) columns.push_back(c);
+  const std::unique_ptr<TrajectoryWriter> writer = makeTrajectoryWriter(*format, columns);
   // The output's size, estimated before anything is written (docs/config.md, "Output size").
   const bool stored = !isDevice(args.output);
   const double rows_expected = estimatedRows(cfg.simulation.t_end, cfg.simulation.dt_out);
@@ -203,9 +236,20 @@ int runRun(const RunArgs& args) {
   // From here the first SIGINT/SIGTERM stops the run within a solver step, the rows kept.
   DeferSignals signals;
   double last_t = 0.0;
+  std::vector<double> extended;
+  Eigen::MatrixXd final_dq, final_dqd;
   const exodyn::sim::SimulationResult res =
-      simulateRows(sim, cfg.q, cfg.qd, [&](const std::vector<double>& values, double t) {
+      simulateRows(sim, cfg.q, cfg.qd, [&](const std::vector<double>& row_values, double t) {
         if (pendingSignal() != 0 || out.failed() || spool.failed()) return false;
+        const std::vector<double>* vp = &row_values;
+        if (sens) {  // the sample's sensitivities (Sensitivity::sample ran just before)
+          extended = row_values;
+          appendSensitivityValues(*sens, sens_keys, extended);
+          final_dq = sens->dq();
+          final_dqd = sens->dqd();
+          vp = &extended;
+        }
+        const std::vector<double>& values = *vp;
         writer->row(values.data(), text);
         const bool written = emit(text);
         text.clear();
@@ -239,7 +283,17 @@ int runRun(const RunArgs& args) {
   if (res.status == exodyn::sim::SimulationStatus::Stopped && sig != 0)
     reported.message = std::string("interrupted by ") + signalName(sig) + " at t = " +
                        shortestDecimal(res.t_final) + " s";
-  if (!args.summary.empty()) summary.write(summaryJson(reported, rows));
+  if (!args.summary.empty()) {
+    std::string json = summaryJson(reported, rows);
+    if (sens) {  // one more member, "sensitivities", before the closing brace
+      const std::size_t close = json.rfind('}');
+      json = json.substr(0, close);
+      while (!json.empty() && (json.back() == '\n' || json.back() == ' ')) json.pop_back();
+      json += ",\n  \"sensitivities\": " +
+              sensitivitySummaryJson(cfg, *sens, sens_keys, sim.system().actuators(), final_dq, final_dqd) + "\n}\n";
+    }
+    summary.write(json);
+  }
 
   if (!out.commit(&error)) {
     summary.abandon();
@@ -305,6 +359,14 @@ CommandAction addRunCommand(CLI::App& app) {
                   "none: no limit and no free-space check; default 2G); the estimate: rows t_end / dt_out + 1, 22 bytes a "
                   "number (docs/config.md, \"Output size\")")
       ->type_name("SIZE");
+  cmd->add_option("--sensitivity", args->sensitivity,
+                  "also integrate the forward sensitivities of the run to the parameter at this key path "
+                  "(repeatable): links[i].stiffness, links[i].length.delta.sine.amplitude, "
+                  "links[i].initial.psi, ...; writes d(x)/d(KEY) columns and the summary's "
+                  "\"sensitivities\" (docs/config.md, \"Sensitivities\"); method bdf")
+      ->type_name("KEY")
+      ->expected(1)
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
   cmd->add_flag("-q,--quiet", args->quiet,
                 "no progress line, and no notes after an error on what was written (the error "
                 "messages stay)");

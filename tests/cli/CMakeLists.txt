@@ -117,6 +117,14 @@ if(TARGET exodyn::sim)
   exosim_usage_test(run_missing_config 2 stderr "CONFIG is required" run)
   exosim_usage_test(run_missing_file 4 stderr
     "exosim: cannot read 'bad/no_such_file.yaml': No such file or directory" run bad/no_such_file.yaml)
+  exosim_usage_test(run_sensitivity_bad_key 2 stderr
+    "one_link.yaml: --sensitivity links[3].mass: the config has 1 link (links[0])"
+    run ${EXOSIM_EXAMPLES_DIR}/one_link.yaml -o /dev/null --sensitivity links[3].mass)
+  exosim_usage_test(run_sensitivity_not_sine 2 stderr
+    "--sensitivity links[0].force.phi.sine.amplitude: sensitivity parameter 'links[0].force.phi.sine.amplitude': the signal is not a sine"
+    run ${EXOSIM_EXAMPLES_DIR}/one_link.yaml -o /dev/null --sensitivity links[0].force.phi.sine.amplitude)
+  exosim_usage_test(run_sensitivity_joint_motor 2 stderr "sensitivities of a run with joint motors are not supported"
+    run ${EXOSIM_EXAMPLES_DIR}/gait/leg_swing.yaml -o /dev/null --sensitivity links[0].mass)
   exosim_usage_test(run_bad_config 2 stderr "bad/out_of_range.yaml:4:11: links[0].mass: must be > 0"
     run bad/out_of_range.yaml -o /dev/null)
   set(EXOSIM_USAGE_DEFS "-DSTDIN=${EXOSIM_EXAMPLES_DIR}/three_link.yaml")
@@ -154,6 +162,29 @@ if(TARGET exodyn::sim)
               --table-column M_phi_1=good/tables/torque.csv --table-column l_2=good/tables/delta.csv:0.4
               --workdir ${RUN_WORK}/tables
       WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+    # cli.sensitivity.<example>: exosim run --sensitivity against central differences of
+    # two exosim runs (check_sensitivity.py; docs/config.md, "Sensitivities").
+    set(CHECK_SENS ${CMAKE_CURRENT_SOURCE_DIR}/check_sensitivity.py)
+    add_test(NAME cli.sensitivity.one_link
+      COMMAND ${EXOSIM_TEST_PYTHON} ${CHECK_SENS} $<TARGET_FILE:exosim> ${EXOSIM_EXAMPLES_DIR}/one_link.yaml
+              --key links[0].stiffness --key links[0].force.axial.sine.omega --key links[0].initial.psi
+              --t-end 0.5 --workdir ${RUN_WORK}/sens_one_link)
+    add_test(NAME cli.sensitivity.three_link
+      COMMAND ${EXOSIM_TEST_PYTHON} ${CHECK_SENS} $<TARGET_FILE:exosim> ${EXOSIM_EXAMPLES_DIR}/three_link.yaml
+              --key links[0].force.phi.sine.amplitude --key links[2].force.phi.pd.kp --key links[1].damping
+              --t-end 0.5 --workdir ${RUN_WORK}/sens_three_link)
+    add_test(NAME cli.sensitivity.two_legs
+      COMMAND ${EXOSIM_TEST_PYTHON} ${CHECK_SENS} $<TARGET_FILE:exosim> ${EXOSIM_EXAMPLES_DIR}/two_legs.yaml
+              --key links[0].stiffness --key links[1].length.delta.sine.amplitude
+              --key links[0].force.phi.pd.reference.sine.phase
+              --t-end 0.5 --workdir ${RUN_WORK}/sens_two_legs)
+    # The design example (examples/design/optimize_knee.py, docs/design.md): two L-BFGS-B
+    # iterations over exosim --sensitivity; skipped (77) without SciPy.
+    add_test(NAME cli.design.optimize_knee
+      COMMAND ${EXOSIM_TEST_PYTHON} ${EXOSIM_EXAMPLES_DIR}/design/optimize_knee.py
+              --exosim $<TARGET_FILE:exosim> --maxiter 2 --grid 0 --workdir ${RUN_WORK}/design
+              --plot ${RUN_WORK}/design/design_knee.png --json ${RUN_WORK}/design/result.json)
+    set_tests_properties(cli.design.optimize_knee PROPERTIES SKIP_RETURN_CODE 77)
     foreach(case IN ITEMS singular budget unwritable summary_unwritable directory dev_full dev_null
                           bad_config replace same_file)
       if(case STREQUAL "dev_full" AND NOT EXISTS /dev/full)

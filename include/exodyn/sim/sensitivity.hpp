@@ -249,19 +249,13 @@ class Sensitivity : public RunHooks {
   /// positive definite.
   bool sensitivityRhs(double t, const double* y, const double* S, double* Sdot) {
     const int ns = sys_.nstate(), np = nparams();
-    if (!sys_.rhs(t, y, scratch_.data())) return false;
     s_ptr_.assign(static_cast<std::size_t>(np), nullptr);
-    for (int j = 0; j < np; ++j) s_ptr_[static_cast<std::size_t>(j)] = S + static_cast<std::ptrdiff_t>(j) * ns;
-    loadDirections(t);
-    if (!directions(t)) return false;
-    const int nf = sys_.nfree();
-    for (int j = 0; j < np; ++j)
-      for (int k = 0; k < nf; ++k) {
-        const int r = sys_.freeCoordinates()[static_cast<std::size_t>(k)];
-        Sdot[j * ns + k] = dqd_(r, j);
-        Sdot[j * ns + nf + k] = dqdd_(r, j);
-      }
-    return true;
+    out_ptr_.assign(static_cast<std::size_t>(np), nullptr);
+    for (int j = 0; j < np; ++j) {
+      s_ptr_[static_cast<std::size_t>(j)] = S + static_cast<std::ptrdiff_t>(j) * ns;
+      out_ptr_[static_cast<std::size_t>(j)] = Sdot + static_cast<std::ptrdiff_t>(j) * ns;
+    }
+    return evaluate(t, y) == 0;
   }
 
  private:
@@ -450,27 +444,35 @@ class Sensitivity : public RunHooks {
     return df * v + f * dqd_(c, j);
   }
 
-  static int sensRhs(int Ns, double t, N_Vector y, N_Vector, N_Vector* yS, N_Vector* ySdot, void* user, N_Vector,
-                     N_Vector) {
-    auto* sim = static_cast<Simulator*>(user);
-    auto* self = static_cast<Sensitivity*>(sim->hooks());
-    SimulationSystem& sys = self->sys_;
-    if (!sys.rhs(t, N_VGetArrayPointer(y), self->scratch_.data())) return 1;
-    self->s_ptr_.assign(static_cast<std::size_t>(Ns), nullptr);
-    for (int j = 0; j < Ns; ++j) self->s_ptr_[static_cast<std::size_t>(j)] = N_VGetArrayPointer(yS[j]);
-    self->loadDirections(t);
-    if (!self->directions(t)) return 1;
-    const int nf = sys.nfree();
-    for (int j = 0; j < Ns; ++j) {
-      double* sd = N_VGetArrayPointer(ySdot[j]);
+  /// ṡ_j into out_ptr_[j] for the directions s_ptr_[j] at (t, y): 0, or 1 (recoverable:
+  /// M_ff not positive definite), or -1 (a non-finite value), as CVODES takes them.
+  int evaluate(double t, const double* y) {
+    if (!sys_.rhs(t, y, scratch_.data())) return 1;
+    loadDirections(t);
+    if (!directions(t)) return 1;
+    const int nf = sys_.nfree();
+    for (int j = 0; j < nparams(); ++j) {
+      double* sd = out_ptr_[static_cast<std::size_t>(j)];
       for (int k = 0; k < nf; ++k) {
-        const int r = sys.freeCoordinates()[static_cast<std::size_t>(k)];
-        sd[k] = self->dqd_(r, j);
-        sd[nf + k] = self->dqdd_(r, j);
+        const int r = sys_.freeCoordinates()[static_cast<std::size_t>(k)];
+        sd[k] = dqd_(r, j);
+        sd[nf + k] = dqdd_(r, j);
         if (!std::isfinite(sd[k]) || !std::isfinite(sd[nf + k])) return -1;
       }
     }
     return 0;
+  }
+
+  static int sensRhs(int Ns, double t, N_Vector y, N_Vector, N_Vector* yS, N_Vector* ySdot, void* user, N_Vector,
+                     N_Vector) {
+    auto* self = static_cast<Sensitivity*>(static_cast<Simulator*>(user)->hooks());
+    self->s_ptr_.assign(static_cast<std::size_t>(Ns), nullptr);
+    self->out_ptr_.assign(static_cast<std::size_t>(Ns), nullptr);
+    for (int j = 0; j < Ns; ++j) {
+      self->s_ptr_[static_cast<std::size_t>(j)] = N_VGetArrayPointer(yS[j]);
+      self->out_ptr_[static_cast<std::size_t>(j)] = N_VGetArrayPointer(ySdot[j]);
+    }
+    return self->evaluate(t, N_VGetArrayPointer(y));
   }
 
   Simulator& sim_;
@@ -483,6 +485,7 @@ class Sensitivity : public RunHooks {
   N_Vector* yS_ = nullptr;
   std::vector<double> pbar_, scratch_;
   std::vector<const double*> s_ptr_;
+  std::vector<double*> out_ptr_;
   double t0_ = 0.0;
   bool have_stepped_ = false;
   Matrix dq_, dqd_, dqdd_, rhs_, Mff_;
