@@ -4,6 +4,7 @@
 //   sens/<scenario>/p0     the run alone (Simulator, BDF, rtol 1e-8, outputs every 10 ms)
 //   sens/<scenario>/p2     with 2 sensitivity parameters (a link's stiffness, a sine's amplitude)
 //   sens/<scenario>/p4     with 4 (and a mass, an initial angle)
+//   sens/<scenario>/p2_no_error_control  p2 with the sensitivities outside CVODES' error test
 //   sensrhs/<scenario>/p2  one sensitivity right-hand side for 2 directions (what CVODES
 //                          calls per sensitivity evaluation), beside rhs (one plain RHS)
 //
@@ -14,6 +15,8 @@
 
 #include <Eigen/Core>
 
+#include <algorithm>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -65,14 +68,14 @@ exodyn::sim::SimulationOptions twoSeconds() {
   return o;
 }
 
-void runWith(benchmark::State& st, const Scenario& sc, int np) {
+void runWith(benchmark::State& st, const Scenario& sc, int np, bool error_control = true) {
   exodyn::sim::SimulationResult last;
   for (auto _ : st) {
     exodyn::sim::Simulator sim(sc.model, sc.inputs, twoSeconds());
     std::vector<Par> p(sc.params.begin(), sc.params.begin() + np);
     std::unique_ptr<exodyn::sim::Sensitivity> sens;
     if (np > 0) {
-      sens = std::make_unique<exodyn::sim::Sensitivity>(sim, p);
+      sens = std::make_unique<exodyn::sim::Sensitivity>(sim, p, error_control);
       sim.setHooks(sens.get());
     }
     last = sim.run(sc.q0, sc.qd0, [&](const exodyn::sim::SimulationSample&) {
@@ -91,7 +94,7 @@ void runWith(benchmark::State& st, const Scenario& sc, int np) {
 
 void sensRhs(benchmark::State& st, const Scenario& sc, int np) {
   exodyn::sim::Simulator sim(sc.model, sc.inputs, twoSeconds());
-  std::vector<Par> p(sc.params.begin(), sc.params.begin() + np);
+  std::vector<Par> p(sc.params.begin(), sc.params.begin() + std::max(np, 1));
   exodyn::sim::Sensitivity sens(sim, p);
   auto& sys = sim.system();
   const int ns = sys.nstate();
@@ -113,6 +116,8 @@ int main(int argc, char** argv) {
     benchmark::RegisterBenchmark(("sens/leg3/p" + std::to_string(np)).c_str(),
                                  [np](benchmark::State& st) { runWith(st, leg, np); })
         ->Unit(benchmark::kMillisecond);
+  benchmark::RegisterBenchmark("sens/leg3/p2_no_error_control", [](benchmark::State& st) { runWith(st, leg, 2, false); })
+      ->Unit(benchmark::kMillisecond);
   for (int np : {0, 2})
     benchmark::RegisterBenchmark((np ? "sensrhs/leg3/p2" : "sensrhs/leg3/rhs"),
                                  [np](benchmark::State& st) { sensRhs(st, leg, np); })

@@ -105,8 +105,12 @@ class Sensitivity : public RunHooks {
 
   /// Throws std::invalid_argument naming the parameter or the feature that is not
   /// supported (joint motors, external forces, a field of a signal that is not a sine, …).
-  Sensitivity(Simulator& sim, std::vector<SensitivityParameter> params)
-      : sim_(sim), sys_(sim.system()), params_(std::move(params)), data_(sys_.model()), dd_(sys_.model()) {
+  /// `error_control`: the sensitivities enter CVODES' error test (the default; without it
+  /// the run takes the plain run's steps and the sensitivities are only as accurate as
+  /// those steps make them, docs/simulation.md §8.3).
+  Sensitivity(Simulator& sim, std::vector<SensitivityParameter> params, bool error_control = true)
+      : sim_(sim), sys_(sim.system()), params_(std::move(params)), data_(sys_.model()), dd_(sys_.model()),
+        error_control_(error_control) {
     const Model& m = sys_.model();
     const int n = m.nlinks(), nq = m.nq();
     if (params_.empty()) throw std::invalid_argument("no sensitivity parameter given");
@@ -208,7 +212,7 @@ class Sensitivity : public RunHooks {
     int flag = CVodeSensInit(mem_, np, CV_STAGGERED, &Sensitivity::sensRhs, yS_);
     if (flag == 0) flag = CVodeSetSensParams(mem_, nullptr, pbar_.data(), nullptr);
     if (flag == 0) flag = CVodeSensEEtolerances(mem_);
-    if (flag == 0) flag = CVodeSetSensErrCon(mem_, SUNTRUE);
+    if (flag == 0) flag = CVodeSetSensErrCon(mem_, error_control_ ? SUNTRUE : SUNFALSE);
     if (flag != 0) return "CVODES sensitivity setup failed: " + integ.flagName(flag);
     t0_ = sim_.options().t_start;
     have_stepped_ = false;
@@ -480,6 +484,7 @@ class Sensitivity : public RunHooks {
   std::vector<SensitivityParameter> params_;
   Data data_;
   DerivativeData dd_;
+  bool error_control_ = true;
   bool uses_link_params_ = false;
   void* mem_ = nullptr;
   N_Vector* yS_ = nullptr;
