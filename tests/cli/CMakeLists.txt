@@ -123,8 +123,10 @@ if(TARGET exodyn::sim)
   exosim_usage_test(run_sensitivity_not_sine 2 stderr
     "--sensitivity links[0].force.phi.sine.amplitude: sensitivity parameter 'links[0].force.phi.sine.amplitude': the signal is not a sine"
     run ${EXOSIM_EXAMPLES_DIR}/one_link.yaml -o /dev/null --sensitivity links[0].force.phi.sine.amplitude)
-  exosim_usage_test(run_sensitivity_joint_motor 2 stderr "sensitivities of a run with joint motors are not supported"
-    run ${EXOSIM_EXAMPLES_DIR}/gait/leg_swing.yaml -o /dev/null --sensitivity links[0].mass)
+  exosim_usage_test(run_sensitivity_method 2 stderr "--sensitivity needs simulation.method bdf (CVODES), not adams"
+    run ${EXOSIM_EXAMPLES_DIR}/one_link.yaml -o /dev/null --set simulation.method=adams --sensitivity links[0].mass)
+  exosim_usage_test(run_sensitivity_external_force 2 stderr "sensitivities of a run with external forces are not supported (Fx_ext_1)"
+    run ${EXOSIM_EXAMPLES_DIR}/gait/stance_grf.yaml -o /dev/null --set simulation.t_end=0.1 --sensitivity links[0].mass)
   exosim_usage_test(run_bad_config 2 stderr "bad/out_of_range.yaml:4:11: links[0].mass: must be > 0"
     run bad/out_of_range.yaml -o /dev/null)
   set(EXOSIM_USAGE_DEFS "-DSTDIN=${EXOSIM_EXAMPLES_DIR}/three_link.yaml")
