@@ -121,7 +121,7 @@ if(TARGET exodyn::sim)
     "one_link.yaml: --sensitivity links[3].mass: the config has 1 link (links[0])"
     run ${EXOSIM_EXAMPLES_DIR}/one_link.yaml -o /dev/null --sensitivity links[3].mass)
   exosim_usage_test(run_sensitivity_not_sine 2 stderr
-    "--sensitivity links[0].force.phi.sine.amplitude: sensitivity parameter 'links[0].force.phi.sine.amplitude': the signal is not a sine"
+    "--sensitivity: sensitivity parameter 'links[0].force.phi.sine.amplitude': the signal is not a sine"
     run ${EXOSIM_EXAMPLES_DIR}/one_link.yaml -o /dev/null --sensitivity links[0].force.phi.sine.amplitude)
   exosim_usage_test(run_sensitivity_method 2 stderr "--sensitivity needs simulation.method bdf (CVODES), not adams"
     run ${EXOSIM_EXAMPLES_DIR}/one_link.yaml -o /dev/null --set simulation.method=adams --sensitivity links[0].mass)
