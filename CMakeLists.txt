@@ -51,7 +51,8 @@ target_link_libraries(exodyn INTERFACE Eigen3::Eigen)
 
 # ---- exodyn::sim: time integration with SUNDIALS CVODE (include/exodyn/sim/) ----------
 option(EXODYN_WITH_SIM "Build exodyn::sim (include/exodyn/sim, needs SUNDIALS 6 CVODE)" ON)
-set(EXODYN_SUNDIALS_COMPONENTS cvode arkode nvecserial sunmatrixdense sunlinsoldense sunnonlinsolfixedpoint)
+set(EXODYN_SUNDIALS_COMPONENTS cvode arkode nvecserial sunmatrixdense sunlinsoldense sunlinsolspgmr
+                               sunnonlinsolfixedpoint)
 if(EXODYN_WITH_SIM)
   find_package(SUNDIALS 6 QUIET NO_MODULE COMPONENTS ${EXODYN_SUNDIALS_COMPONENTS})
   if(NOT SUNDIALS_FOUND)  # no SUNDIALSConfig.cmake: CVODE's headers and library directly

@@ -7,11 +7,19 @@
 //                                   difference is the cost of 1000 output samples
 //   sim/three_link/adams            the same with Adams–Moulton (for the BDF/Jacobian choice)
 //   sim/tree12/bdf                  the 12-link tree, 10 s, rtol 1e-8, BDF
+//   sim/<three_link|tree12>/bdf_dense|bdf_krylov   BDF with its linear solver forced (bdf: auto)
 //   sim/three_link/erk5|8, auto     the leg with ARKODE's explicit Runge–Kutta, and method auto
 //   sim/tree12/adams, erk5, erk8    the tree with the other methods
 //   sim/<three_link|tree12>_rigid/<method>, _prescribed0/<method>: every length rigid, or
 //                                   prescribed with delta = 0 (the same motion)
 //   sim/three_link_k<e>/<method>    the leg with k = 10^e N/m (method: auto's threshold)
+//   sim/chain<n>/bdf_dense|bdf_krylov|adams|erk5   a hanging chain of n links (chain(n):
+//                                   k = 1e5, c = 5, 0.1 kg, 0.1 m), 0.02 s at rtol 1e-6: the
+//                                   crossover of linear_solver: auto (docs/simulation.md §5.4)
+//   sim/chain100_1s/bdf_krylov, sim/chain1000_0.1s/bdf_krylov   issue #14's goals (long: not
+//                                   in the CTest run)
+//   step/chain/<solver>/<n>         the cost per step (manual time: run time / steps) over
+//                                   n = 10 … 1000, with Google Benchmark's complexity fit
 //   rhs/three_link, rhs/tree12      one right-hand side SimulationSystem::rhs (what the
 //                                   integrator calls), at the initial state; rhs/tree12_rigid,
 //                                   rhs/tree12_prescribed0 with every length imposed
@@ -107,10 +115,44 @@ Scenario tree12() {
   return s;
 }
 
+/// A chain of n equal links hanging from O along −x (gravity −x): 0.1 kg, 0.1 m, COM at the
+/// middle, rods of m l² / 12, k = 1e5 N/m, c = 5 N s/m (axial ω ≈ 1.4e3 rad/s: stiff).
+/// Released from rest, turned (φ_i = π − 0.3 + 0.1 sin i, ψ_i = 0.05 cos i), each link
+/// stretched by 1 mm.
+Scenario chain(int n) {
+  Scenario s;
+  s.model.setGravity(Eigen::Vector3d(-9.81, 0.0, 0.0));
+  for (int i = 0; i < n; ++i)
+    s.model.addLink(exodyn_bench::rod("link" + std::to_string(i + 1), i - 1, 0.1, 0.1, 0.5, 1e5, 5.0));
+  s.inputs.assign(static_cast<std::size_t>(n), LinkInputs{});
+  s.q0.resize(3 * n);
+  s.qd0.setZero(3 * n);
+  for (int i = 0; i < n; ++i) {
+    s.q0[s.model.idxPhi(i)] = kPi - 0.3 + 0.1 * std::sin(i);
+    s.q0[s.model.idxPsi(i)] = 0.05 * std::cos(i);
+    s.q0[s.model.idxLength(i)] = 0.101;
+  }
+  return s;
+}
+
 /// The scenario with every length imposed (rigid, or prescribed with delta = 0).
 Scenario imposed(Scenario s, exodyn::LengthMode mode) {
   for (LinkInputs& in : s.inputs) in.length_mode = mode;
   return s;
+}
+
+using LinearSolver = SimulationOptions::LinearSolver;
+
+/// A chain run: t_end, rtol 1e-6 (atol 1e-8), outputs every 10 ms, BDF with `solver` (or
+/// another method).
+SimulationOptions chainRun(double t_end, SimulationOptions::Method method, LinearSolver solver) {
+  SimulationOptions o;
+  o.t_end = t_end;
+  o.rtol = 1e-6;
+  o.atol = 1e-8;
+  o.method = method;
+  o.linear_solver = solver;
+  return o;
 }
 
 SimulationOptions tenSeconds(SimulationOptions::Method method, double dt_out, int order = 5) {
@@ -146,9 +188,34 @@ void runSimulation(benchmark::State& st, const Scenario& sc, const SimulationOpt
   st.counters["rhs_total"] = rhs_total;
   st.counters["err_test_fails"] = static_cast<double>(s.err_test_fails);
   st.counters["nonlin_iters"] = static_cast<double>(s.nonlin_iters);
+  if (s.linear_solver == LinearSolver::Krylov) {
+    st.counters["lin_iters"] = static_cast<double>(s.lin_iters);
+    st.counters["prec_evals"] = static_cast<double>(s.prec_evals);
+  }
   const double per_run = wall / static_cast<double>(st.iterations());
   st.counters["sim_wall_ms"] = 1e3 * per_run;  // Simulator's own clock, run() only
   st.counters["us_per_rhs"] = 1e6 * per_run / rhs_total;
+}
+
+/// The cost per step of a chain run: manual time = run() wall time / steps (setup included),
+/// complexity N = links.
+void runPerStep(benchmark::State& st, const SimulationOptions& opt) {
+  const int n = static_cast<int>(st.range(0));
+  const Scenario sc = chain(n);
+  exodyn::sim::SimulationResult last;
+  for (auto _ : st) {
+    exodyn::sim::Simulator sim(sc.model, sc.inputs, opt);
+    last = sim.run(sc.q0, sc.qd0, nullptr);
+    if (!last.ok()) {
+      st.SkipWithError(("simulation failed: " + last.flag_name + ": " + last.message).c_str());
+      return;
+    }
+    st.SetIterationTime(last.wall_time / static_cast<double>(last.stats.steps));
+  }
+  st.SetComplexityN(n);
+  st.counters["steps"] = static_cast<double>(last.stats.steps);
+  st.counters["rhs_per_step"] = static_cast<double>(last.stats.rhs_evals + last.stats.lin_rhs_evals) /
+                                static_cast<double>(last.stats.steps);
 }
 
 void runRhs(benchmark::State& st, const Scenario& sc) {
@@ -192,6 +259,18 @@ void registerAll() {
   benchmark::RegisterBenchmark("sim/tree12/bdf", [](benchmark::State& st) {
     runSimulation(st, tree, tenSeconds(M::BDF, 0.01));
   })->Unit(benchmark::kMillisecond);
+  // BDF's linear solvers forced (sim/<case>/bdf runs linear_solver: auto).
+  for (const auto& c : {std::pair<const char*, const Scenario*>{"three_link", &leg}, {"tree12", &tree}})
+    for (auto ls : {LinearSolver::Dense, LinearSolver::Krylov}) {
+      const Scenario* p = c.second;
+      benchmark::RegisterBenchmark(("sim/" + std::string(c.first) + "/bdf_" + exodyn::sim::linearSolverName(ls)).c_str(),
+                                   [p, ls](benchmark::State& st) {
+                                     SimulationOptions o = tenSeconds(M::BDF, 0.01);
+                                     o.linear_solver = ls;
+                                     runSimulation(st, *p, o);
+                                   })
+          ->Unit(benchmark::kMillisecond);
+    }
   benchmark::RegisterBenchmark("sim/tree12/adams", [](benchmark::State& st) {
     runSimulation(st, tree, tenSeconds(M::Adams, 0.01));
   })->Unit(benchmark::kMillisecond);
@@ -226,6 +305,40 @@ void registerAll() {
                                    [p, m](benchmark::State& st) { runSimulation(st, *p, tenSeconds(m, 0.01)); })
           ->Unit(benchmark::kMillisecond);
     }
+  }
+  // Chains (docs/simulation.md §5.4): the dense/Krylov crossover, the goals, the cost per step.
+  for (int n : {3, 5, 10, 20, 50}) {
+    const std::string name = "sim/chain" + std::to_string(n) + "/";
+    const std::pair<const char*, SimulationOptions> runs[] = {
+        {"bdf_dense", chainRun(0.02, M::BDF, LinearSolver::Dense)},
+        {"bdf_krylov", chainRun(0.02, M::BDF, LinearSolver::Krylov)},
+        {"adams", chainRun(0.02, M::Adams, LinearSolver::Auto)},
+        {"erk5", chainRun(0.02, M::ERK, LinearSolver::Auto)}};
+    for (const auto& r : runs) {
+      const SimulationOptions o = r.second;
+      benchmark::RegisterBenchmark((name + r.first).c_str(), [n, o](benchmark::State& st) {
+        runSimulation(st, chain(n), o);
+      })->Unit(benchmark::kMillisecond);
+    }
+  }
+  benchmark::RegisterBenchmark("sim/chain100_1s/bdf_krylov", [](benchmark::State& st) {
+    runSimulation(st, chain(100), chainRun(1.0, M::BDF, LinearSolver::Krylov));
+  })->Unit(benchmark::kMillisecond)->Iterations(1);
+  benchmark::RegisterBenchmark("sim/chain1000_0.1s/bdf_krylov", [](benchmark::State& st) {
+    runSimulation(st, chain(1000), chainRun(0.1, M::BDF, LinearSolver::Krylov));
+  })->Unit(benchmark::kMillisecond)->Iterations(1);
+  const std::pair<const char*, SimulationOptions> per_step[] = {
+      {"step/chain/bdf_krylov", chainRun(2e-3, M::BDF, LinearSolver::Krylov)},
+      {"step/chain/adams", chainRun(2e-3, M::Adams, LinearSolver::Auto)},
+      {"step/chain/erk5", chainRun(2e-3, M::ERK, LinearSolver::Auto)}};
+  for (const auto& r : per_step) {
+    const SimulationOptions o = r.second;
+    benchmark::RegisterBenchmark(r.first, [o](benchmark::State& st) { runPerStep(st, o); })
+        ->RangeMultiplier(10)
+        ->Range(10, 1000)
+        ->UseManualTime()
+        ->Complexity(benchmark::oN)
+        ->Unit(benchmark::kMicrosecond);
   }
   benchmark::RegisterBenchmark("rhs/three_link", [](benchmark::State& st) { runRhs(st, leg); })
       ->Unit(benchmark::kMicrosecond);

@@ -108,22 +108,19 @@ void assembleRodSystem(const ModelTpl<Scalar, N>& model, DataTpl<Scalar, N>& dat
 
 }  // namespace detail
 
-/// Factors M(q) = Bᵀ K B in O(n) at the frames in data (computeFrames first): in distal-point
-/// velocities K becomes the tree-structured K' (rule O1, docs/model.md §8.2), whose 3×3 pivots
-/// are inverted leaves to root without fill-in (rule O2). Keeps D_i⁻¹ in data.fd_pivot_inv and
-/// the couplings C_i in data.fd_coupling. Sets and returns data.mass_factor_info:
-/// NumericalIssue if a pivot is not positive definite (cos ψ_i = 0, l_i = 0, or a singular model).
+namespace detail {
+
+/// O2 on the blocks assembled by assembleRodSystem (possibly with terms added to them, as
+/// the simulator's Krylov preconditioner does, sim/krylov.hpp): leaves to root,
+/// D_p −= C_i D_i⁻¹ C_i (C_i symmetric), keeping D_i⁻¹ in data.fd_pivot_inv. Sets and
+/// returns data.mass_factor_info (NumericalIssue if a pivot is not positive definite).
 template <typename Scalar, int N>
-Eigen::ComputationInfo factorMass(const ModelTpl<Scalar, N>& model, DataTpl<Scalar, N>& data) {
+Eigen::ComputationInfo eliminateRodSystem(const ModelTpl<Scalar, N>& model, DataTpl<Scalar, N>& data) {
   using Matrix3 = Eigen::Matrix<Scalar, 3, 3>;
-  detail::checkData(model, data);
-  const int n = model.nlinks();
-  detail::assembleRodSystem(model, data);  // O1
-  // O2: leaves to root, D_p −= C_i D_i⁻¹ C_i (C_i symmetric); keep D_i⁻¹.
   data.mass_factor_info = Eigen::Success;
-  for (int i = n - 1; i >= 0; --i) {
+  for (int i = model.nlinks() - 1; i >= 0; --i) {
     Matrix3 inv;
-    if (!detail::invertSpd3(Matrix3(data.fd_pivot_inv.template block<3, 3>(0, 3 * i)), inv)) {
+    if (!invertSpd3(Matrix3(data.fd_pivot_inv.template block<3, 3>(0, 3 * i)), inv)) {
       data.mass_factor_info = Eigen::NumericalIssue;
       return data.mass_factor_info;
     }
@@ -135,6 +132,20 @@ Eigen::ComputationInfo factorMass(const ModelTpl<Scalar, N>& model, DataTpl<Scal
     }
   }
   return data.mass_factor_info;
+}
+
+}  // namespace detail
+
+/// Factors M(q) = Bᵀ K B in O(n) at the frames in data (computeFrames first): in distal-point
+/// velocities K becomes the tree-structured K' (rule O1, docs/model.md §8.2), whose 3×3 pivots
+/// are inverted leaves to root without fill-in (rule O2). Keeps D_i⁻¹ in data.fd_pivot_inv and
+/// the couplings C_i in data.fd_coupling. Sets and returns data.mass_factor_info:
+/// NumericalIssue if a pivot is not positive definite (cos ψ_i = 0, l_i = 0, or a singular model).
+template <typename Scalar, int N>
+Eigen::ComputationInfo factorMass(const ModelTpl<Scalar, N>& model, DataTpl<Scalar, N>& data) {
+  detail::checkData(model, data);
+  detail::assembleRodSystem(model, data);    // O1
+  return detail::eliminateRodSystem(model, data);  // O2
 }
 
 /// x = M(q)⁻¹ b in O(n) with the factor of factorMass (same q), rule O3: z_i = J_i⁻ᵀ b_i (J4),

@@ -187,6 +187,12 @@ SimulationOptions::Method methodFrom(const std::string& s) {
   throw nb::value_error(("method must be 'bdf', 'adams', 'erk' or 'auto', found '" + s + "'").c_str());
 }
 
+SimulationOptions::LinearSolver linearSolverFrom(const std::string& s) {
+  SimulationOptions::LinearSolver ls = SimulationOptions::LinearSolver::Auto;
+  if (exodyn::sim::linearSolverFromName(s, &ls)) return ls;
+  throw nb::value_error(("linear_solver must be 'dense', 'krylov' or 'auto', found '" + s + "'").c_str());
+}
+
 const char* signalKind(const Signal& s) {
   switch (s.kind) {
     case Signal::Kind::Constant: return "constant";
@@ -218,6 +224,8 @@ nb::dict statsDict(const exodyn::sim::SimulationStats& st) {
   d["nonlin_conv_fails"] = st.nonlin_conv_fails;
   d["root_evals"] = st.root_evals;
   d["output_evals"] = st.output_evals;
+  d["lin_iters"] = st.lin_iters;
+  d["prec_evals"] = st.prec_evals;
   return d;
 }
 
@@ -353,7 +361,7 @@ void bindSimulation(nb::module_& m) {
       .def(
           "__init__",
           [](SimulationOptions* self, double t_start, double t_end, double dt_out, const std::string& method, int order,
-             double rtol, double atol, std::vector<double> atol_vector, double max_step, long max_steps,
+             const std::string& linear_solver, double rtol, double atol, std::vector<double> atol_vector, double max_step, long max_steps,
              double cos_psi_margin, double length_margin) {
             new (self) SimulationOptions();
             self->t_start = t_start;
@@ -363,6 +371,7 @@ void bindSimulation(nb::module_& m) {
             if (!exodyn::sim::erkOrderValid(order))
               throw nb::value_error(("order must be 5 or 8, found " + std::to_string(order)).c_str());
             self->order = order;
+            self->linear_solver = linearSolverFrom(linear_solver);
             self->rtol = rtol;
             self->atol = atol;
             self->atol_vector = std::move(atol_vector);
@@ -372,7 +381,8 @@ void bindSimulation(nb::module_& m) {
             self->length_margin = length_margin;
           },
           nb::kw_only(), nb::arg("t_start") = dopt.t_start, nb::arg("t_end") = dopt.t_end,
-          nb::arg("dt_out") = dopt.dt_out, nb::arg("method") = methodName(dopt.method), nb::arg("order") = dopt.order, nb::arg("rtol") = dopt.rtol,
+          nb::arg("dt_out") = dopt.dt_out, nb::arg("method") = methodName(dopt.method), nb::arg("order") = dopt.order,
+          nb::arg("linear_solver") = exodyn::sim::linearSolverName(dopt.linear_solver), nb::arg("rtol") = dopt.rtol,
           nb::arg("atol") = dopt.atol, nb::arg("atol_vector") = dopt.atol_vector, nb::arg("max_step") = dopt.max_step,
           nb::arg("max_steps") = dopt.max_steps, nb::arg("cos_psi_margin") = dopt.cos_psi_margin,
           nb::arg("length_margin") = dopt.length_margin)
@@ -391,6 +401,10 @@ void bindSimulation(nb::module_& m) {
             o.order = k;
           },
           "method 'erk': 5 (Dormand-Prince 5(4)) or 8 (Fehlberg 8(7))")
+      .def_prop_rw(
+          "linear_solver", [](const SimulationOptions& o) { return exodyn::sim::linearSolverName(o.linear_solver); },
+          [](SimulationOptions& o, const std::string& s) { o.linear_solver = linearSolverFrom(s); },
+          "method 'bdf': 'dense', 'krylov' (matrix-free, O(n) a step) or 'auto' (docs/simulation.md section 5.4)")
       .def_rw("rtol", &SimulationOptions::rtol)
       .def_rw("atol", &SimulationOptions::atol, "scalar absolute tolerance")
       .def_rw("atol_vector", &SimulationOptions::atol_vector, "per state component; overrides atol if not empty")

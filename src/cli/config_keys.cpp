@@ -139,6 +139,7 @@ const KeyTable& simulationKeys() {
       {"dt_out", Need::Optional, "[s]", "the output sample period"},
       {"method", Need::Optional, "", "bdf, adams, erk or auto"},
       {"order", Need::Optional, "", "the order of method erk: 5 or 8"},
+      {"linear_solver", Need::Optional, "", "BDF's Newton solver: dense, krylov or auto"},
       {"rtol", Need::Optional, "", "the relative tolerance"},
       {"atol", Need::Optional, "", "the absolute tolerance: a number or one per state component"},
       {"max_step", Need::Optional, "[s]", "the largest step (0: no limit)"},

@@ -80,6 +80,8 @@ std::string summaryJson(const exodyn::sim::SimulationResult& r, long rows) {
       {"nonlin_conv_fails", st.nonlin_conv_fails},
       {"root_evals", st.root_evals},
       {"output_evals", st.output_evals},
+      {"lin_iters", st.lin_iters},
+      {"prec_evals", st.prec_evals},
   };
   std::string stats_json = "{";
   for (std::size_t k = 0; k < std::size(counters); ++k)
@@ -103,6 +105,7 @@ std::string summaryJson(const exodyn::sim::SimulationResult& r, long rows) {
       .add("wall_time", jsonNumberOrNull(r.wall_time))
       .add("cpu_time", jsonNumberOrNull(r.cpu_time))
       .add("method", JsonWriter::string(exodyn::sim::integrationMethodName(st.method)))
+      .add("linear_solver", JsonWriter::string(exodyn::sim::linearSolverName(st.linear_solver)))
       .add("work_in", jsonNumberOrNull(r.work_in))
       .add("dissipated", jsonNumberOrNull(r.dissipated))
       .add("max_energy_residual", jsonNumberOrNull(r.max_energy_residual))

@@ -92,6 +92,11 @@ void readSimulationBlock(ReadContext& ctx, const MapReader& root, Config& cfg, A
                               {"bdf", "adams", "erk", "auto"});
     if (c) exodyn::sim::integrationMethodFromName(*c, &sim.method);
   }
+  if (m.has("linear_solver")) {
+    const auto c = readChoice(ctx, m.value("linear_solver"), m.path("linear_solver"), m.valueMark("linear_solver"),
+                              {"dense", "krylov", "auto"});
+    if (c) exodyn::sim::linearSolverFromName(*c, &sim.linear_solver);
+  }
   if (m.has("order")) {
     const auto v = readFiniteNumber(ctx, m, "order", "");
     if (v) {

@@ -193,12 +193,12 @@ def main():
 
     with open(summ) as f:
         s = json.load(f)
-    members = ["status", "flag_name", "message", "t_final", "rows", "stats", "wall_time", "cpu_time", "method", "work_in",
+    members = ["status", "flag_name", "message", "t_final", "rows", "stats", "wall_time", "cpu_time", "method", "linear_solver", "work_in",
                "dissipated", "max_energy_residual", "actuators"]
     if list(s.keys()) != members:
         fail("summary members %s, expected %s" % (list(s.keys()), members))
     stats = ["steps", "rhs_evals", "jac_evals", "lin_rhs_evals", "err_test_fails", "nonlin_iters",
-             "nonlin_conv_fails", "root_evals", "output_evals"]
+             "nonlin_conv_fails", "root_evals", "output_evals", "lin_iters", "prec_evals"]
     if list(s["stats"].keys()) != stats:
         fail("summary stats %s, expected %s" % (list(s["stats"].keys()), stats))
     if any(not isinstance(v, int) or v < 0 for v in s["stats"].values()) or s["stats"]["steps"] < 1:

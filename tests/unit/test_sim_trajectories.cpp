@@ -44,12 +44,17 @@ TEST_CASE("trajectories: reference cases cover springs, forcing and prescribed l
 TEST_CASE("trajectories: every method matches DOP853 references to 1e-7 at every sample",
           "[simulation][trajectories]") {
   using Method = exodyn::sim::SimulationOptions::Method;
+  using LS = exodyn::sim::SimulationOptions::LinearSolver;
   struct Run {
     Method method;
     int order;
     const char* label;
+    LS linear_solver = LS::Auto;
   };
-  const Run runs[] = {{Method::BDF, 5, "bdf"}, {Method::Adams, 5, "adams"}, {Method::ERK, 5, "erk5"},
+  // bdf_krylov: BDF's matrix-free Newton–Krylov solver forced on these small systems (auto
+  // picks dense below 60 states, docs/simulation.md §5.4).
+  const Run runs[] = {{Method::BDF, 5, "bdf"}, {Method::BDF, 5, "bdf_krylov", LS::Krylov},
+                      {Method::Adams, 5, "adams"}, {Method::ERK, 5, "erk5"},
                       {Method::ERK, 8, "erk8"}, {Method::Auto, 5, "auto"}};
   for (const auto& name : exotest::caseNames(kDir))
   for (const Run& run : runs) {
@@ -83,6 +88,7 @@ TEST_CASE("trajectories: every method matches DOP853 references to 1e-7 at every
       o.atol = 1e-13;
       o.method = run.method;
       o.order = run.order;
+      o.linear_solver = run.linear_solver;
       exodyn::sim::Simulator sim(model, inputs, o);
       const auto S = c["samples"];
       const auto n_samples = S["t"].size();
@@ -113,6 +119,7 @@ TEST_CASE("trajectories: every method matches DOP853 references to 1e-7 at every
       });
       REQUIRE(r.ok());
       CHECK(k == n_samples);
+      if (run.linear_solver == LS::Krylov) CHECK(r.stats.linear_solver == LS::Krylov);
       INFO(name << " " << run.label << ": max |dq| " << worst_q << ", max |dqd| (rel) " << worst_qd << ", max |dF| (rel) "
                 << worst_F << ", max |dE| (rel) " << worst_E << ", steps " << r.stats.steps);
       CHECK(worst_q <= 1e-7);

@@ -1,6 +1,6 @@
 // exodyn — the two SUNDIALS integrators behind exodyn::sim::Simulator, one interface
-// (docs/simulation.md §5): CVODE (BDF with a dense Newton solver, or Adams–Moulton with
-// fixed-point iteration) and ARKODE's ERKStep (adaptive embedded explicit Runge–Kutta of
+// (docs/simulation.md §5): CVODE (BDF with a dense or a preconditioned matrix-free Krylov
+// Newton solver, §5.4, or Adams–Moulton with fixed-point iteration) and ARKODE's ERKStep (adaptive embedded explicit Runge–Kutta of
 // order 5 or 8). Target exodyn::sim.
 #pragma once
 
@@ -8,7 +8,9 @@
 #include <cvode/cvode.h>
 #include <nvector/nvector_serial.h>
 #include <sundials/sundials_context.h>
+#include <cvode/cvode_ls.h>
 #include <sunlinsol/sunlinsol_dense.h>
+#include <sunlinsol/sunlinsol_spgmr.h>
 #include <sunmatrix/sunmatrix_dense.h>
 #include <sunnonlinsol/sunnonlinsol_fixedpoint.h>
 
@@ -74,6 +76,14 @@ inline ARKODE_ERKTableID erkTable(int order) {
   }
 }
 
+/// BDF's Krylov solver (docs/simulation.md §5.4): the preconditioner's setup and solve
+/// (CVODE's callbacks, on the integrator's user data), the Jacobian-vector products being
+/// CVODE's difference quotients (one right-hand side each).
+struct KrylovHooks {
+  CVLsPrecSetupFn setup = nullptr;
+  CVLsPrecSolveFn solve = nullptr;
+};
+
 /// One run's integrator: CVODE or ERKStep behind the calls the Simulator makes. Owns the
 /// integrator memory and its solver objects (RAII). Method must be resolved (not Auto).
 class Integrator {
@@ -94,8 +104,10 @@ class Integrator {
   bool erk() const { return method_ == Method::ERK; }
   const char* name() const { return erk() ? "ARKODE" : "CVODE"; }
 
-  /// Creates and configures the integrator; "" on success, else what failed.
-  std::string setup(const SimulationOptions& o, RhsFn f, ErrFn err, void* user, N_Vector y, SUNContext ctx) {
+  /// Creates and configures the integrator; "" on success, else what failed. BDF with
+  /// `krylov` (its callbacks) uses SPGMR, without it the dense solver.
+  std::string setup(const SimulationOptions& o, RhsFn f, ErrFn err, void* user, N_Vector y, SUNContext ctx,
+                    const KrylovHooks* krylov = nullptr) {
     const int ns = static_cast<int>(NV_LENGTH_S(y));
     int flag = 0;
     SunPtr<N_Vector> av;
@@ -126,7 +138,13 @@ class Integrator {
     flag = CVodeInit(mem_, f, o.t_start, y);
     if (flag == 0) flag = CVodeSetUserData(mem_, user);
     if (flag == 0) flag = av ? CVodeSVtolerances(mem_, o.rtol, av.get()) : CVodeSStolerances(mem_, o.rtol, o.atol);
-    if (flag == 0 && method_ == Method::BDF) {
+    if (flag == 0 && method_ == Method::BDF && krylov) {
+      // Left-preconditioned GMRES, Krylov dimension 5 (CVODE's default; measured, §5.4).
+      LS_.reset(SUNLinSol_SPGMR(y, SUN_PREC_LEFT, 0, ctx));
+      if (!LS_) return "SPGMR linear solver creation failed";
+      flag = CVodeSetLinearSolver(mem_, LS_.get(), nullptr);
+      if (flag == 0) flag = CVodeSetPreconditioner(mem_, krylov->setup, krylov->solve);
+    } else if (flag == 0 && method_ == Method::BDF) {
       A_.reset(SUNDenseMatrix(ns, ns, ctx));
       LS_.reset(EigenDenseSolver::create(ns, ctx));
       if (!A_ || !LS_) return "dense matrix / linear solver creation failed";
@@ -182,6 +200,11 @@ class Integrator {
     CVodeGetNumNonlinSolvConvFails(mem_, &s.nonlin_conv_fails);
     if (CVodeGetNumJacEvals(mem_, &s.jac_evals) != CV_SUCCESS) s.jac_evals = 0;
     if (CVodeGetNumLinRhsEvals(mem_, &s.lin_rhs_evals) != CV_SUCCESS) s.lin_rhs_evals = 0;
+    if (method_ != Method::BDF || A_) return;  // the counters below are the Krylov solver's
+    CVodeGetNumLinIters(mem_, &s.lin_iters);
+    CVodeGetNumPrecEvals(mem_, &s.prec_evals);
+    CVodeGetNumPrecSolves(mem_, &s.prec_solves);
+    CVodeGetNumJtimesEvals(mem_, &s.jtimes_evals);
   }
 
  private:

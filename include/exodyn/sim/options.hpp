@@ -22,10 +22,17 @@ struct SimulationOptions {
   /// adaptive explicit Runge–Kutta of `order` (ERK), or Auto: BDF or Adams, chosen per run by
   /// the rule of chooseMethod().
   enum class Method { BDF, Adams, ERK, Auto };
+  /// BDF's linear solver for the Newton matrix I − γJ (docs/simulation.md §5.4): Dense
+  /// (CVODE's difference-quotient Jacobian, an LU: O(n³) per factorization, O(n²) memory),
+  /// Krylov (matrix-free preconditioned GMRES, O(n) per step and in memory,
+  /// sim/krylov.hpp), or Auto: chosen by the state size (chooseLinearSolver). Adams and ERK
+  /// solve no linear system and ignore it.
+  enum class LinearSolver { Dense, Krylov, Auto };
   double t_start = 0.0;
   double t_end = 1.0;     ///< [s]
   double dt_out = 0.01;   ///< output sample period [s]
   Method method = Method::BDF;
+  LinearSolver linear_solver = LinearSolver::Auto;
   /// ERK: the order of the embedded pair, 5 (Dormand–Prince 5(4)) or 8 (Fehlberg 8(7)).
   int order = 5;
   double rtol = 1e-8;
@@ -143,6 +150,38 @@ inline bool integrationMethodFromName(const std::string& name, SimulationOptions
   return false;
 }
 
+/// The linear solver's name in configs and summaries: "dense", "krylov", "auto".
+inline const char* linearSolverName(SimulationOptions::LinearSolver s) {
+  switch (s) {
+    case SimulationOptions::LinearSolver::Dense: return "dense";
+    case SimulationOptions::LinearSolver::Krylov: return "krylov";
+    default: return "auto";
+  }
+}
+
+/// The linear solver of a name of linearSolverName; false (and `*s` untouched) for any other
+/// name. exosim's `linear_solver:` key and Python's SimulationOptions read names through it.
+inline bool linearSolverFromName(const std::string& name, SimulationOptions::LinearSolver* s) {
+  for (SimulationOptions::LinearSolver c : {SimulationOptions::LinearSolver::Dense, SimulationOptions::LinearSolver::Krylov,
+                                            SimulationOptions::LinearSolver::Auto})
+    if (name == linearSolverName(c)) {
+      *s = c;
+      return true;
+    }
+  return false;
+}
+
+/// `linear_solver: auto`'s threshold (docs/simulation.md §5.4, measured on chains): Krylov
+/// from this many state components (2 per angle, 2 per elastic length) up, dense below.
+constexpr int kAutoKrylovStates = 60;
+
+/// What `linear_solver: auto` runs for a state of `nstate` components; any other choice is
+/// returned as it is.
+inline SimulationOptions::LinearSolver chooseLinearSolver(const SimulationOptions& o, int nstate) {
+  if (o.linear_solver != SimulationOptions::LinearSolver::Auto) return o.linear_solver;
+  return nstate >= kAutoKrylovStates ? SimulationOptions::LinearSolver::Krylov : SimulationOptions::LinearSolver::Dense;
+}
+
 /// `method: auto`'s thresholds (docs/simulation.md §5.2, measured): an axial mode faster
 /// than kAutoStiffOmega [rad/s] makes a run stiff, unless rtol is below kAutoTightRtol.
 constexpr double kAutoStiffOmega = 20.0;
@@ -190,8 +229,14 @@ struct SimulationStats {
   /// Right-hand sides evaluated by exodyn itself: at output samples, and at the quadrature
   /// nodes of the work integrals when prescribed lengths need their forces (docs/simulation.md §3.2).
   long output_evals = 0;
+  /// BDF with the Krylov solver (docs/simulation.md §5.4): GMRES iterations, preconditioner
+  /// setups and solves, Jacobian-vector products (each one right-hand side, counted in
+  /// lin_rhs_evals).
+  long lin_iters = 0, prec_evals = 0, prec_solves = 0, jtimes_evals = 0;
   /// The method that ran (method: auto resolved, docs/simulation.md §5).
   SimulationOptions::Method method = SimulationOptions::Method::BDF;
+  /// BDF's linear solver that ran (linear_solver: auto resolved); Dense for Adams and ERK.
+  SimulationOptions::LinearSolver linear_solver = SimulationOptions::LinearSolver::Dense;
 };
 
 /// Work of one actuator over the run, split by sign: the negative part is what recuperation

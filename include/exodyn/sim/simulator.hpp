@@ -23,6 +23,7 @@
 #include "exodyn/names.hpp"
 #include "exodyn/sim/integrators.hpp"
 #include "exodyn/sim/kernels.hpp"
+#include "exodyn/sim/krylov.hpp"
 #include "exodyn/sim/options.hpp"
 #include "exodyn/sim/system.hpp"
 
@@ -127,7 +128,9 @@ class Simulator {
     res.stats.method = chooseMethod(opt_, opt_.method == SimulationOptions::Method::Auto ? fastestAxialOmega() : 0.0);
     detail::Integrator integ(res.stats.method);
     {
-      const std::string err = integ.setup(opt_, &Simulator::rhsFn, &Simulator::errHandler, this, y.get(), ctx.get());
+      const detail::KrylovHooks* krylov = useKrylov(res.stats);
+      const std::string err =
+          integ.setup(opt_, &Simulator::rhsFn, &Simulator::errHandler, this, y.get(), ctx.get(), krylov);
       if (!err.empty()) return fail(res, err + " " + last_error_, finish);
     }
     integ_ = &integ;
@@ -226,6 +229,7 @@ class Simulator {
     res.dissipated = diss;
     integ.collectStats(res.stats);
     integ_ = nullptr;
+    prec_.reset();
     return finish(res);
   }
 
@@ -236,6 +240,24 @@ class Simulator {
     res.flag_name = "SETUP";
     res.message = what;
     return finish(res);
+  }
+
+  /// BDF's linear solver (docs/simulation.md §5.4), resolved into stats.linear_solver: for
+  /// Krylov, a new preconditioner and the callbacks that reach it; nullptr for dense.
+  const detail::KrylovHooks* useKrylov(SimulationStats& stats) {
+    using LS = SimulationOptions::LinearSolver;
+    stats.linear_solver = stats.method == SimulationOptions::Method::BDF ? chooseLinearSolver(opt_, sys_.nstate()) : LS::Dense;
+    if (stats.linear_solver != LS::Krylov) return nullptr;
+    prec_ = std::make_unique<AxialPreconditioner>(sys_);
+    static const detail::KrylovHooks hooks{&Simulator::precSetupFn, &Simulator::precSolveFn};
+    return &hooks;
+  }
+  static int precSetupFn(double t, N_Vector y, N_Vector, sunbooleantype, sunbooleantype* jcur, double gamma, void* user) {
+    *jcur = SUNTRUE;  // the frames are recomputed at every setup (O(n))
+    return static_cast<Simulator*>(user)->prec_->setup(t, N_VGetArrayPointer(y), gamma) ? 0 : 1;
+  }
+  static int precSolveFn(double, N_Vector, N_Vector, N_Vector r, N_Vector z, double gamma, double, int, void* user) {
+    return static_cast<Simulator*>(user)->prec_->solve(N_VGetArrayPointer(r), N_VGetArrayPointer(z), gamma) ? 0 : 1;
   }
 
   /// The initial state and the options (sim::checkOptions): "" if they can be run.
@@ -308,10 +330,12 @@ class Simulator {
     for (int i = 0; i < m.nlinks(); ++i)
       if (!sys_.prescribed(i) && m.link(i).stiffness > 0) any = true;
     if (!any) return 0.0;
-    massMatrix(m, sys_.data(), sys_.q());
+    // M's diagonal by M3 in O(n), as exosim eval computes it (no dense M for long chains).
+    computeFrames(m, sys_.data(), sys_.q());
     for (int i = 0; i < m.nlinks(); ++i) {
       if (sys_.prescribed(i) || !(m.link(i).stiffness > 0)) continue;
-      const double M = sys_.data().M(m.idxLength(i), m.idxLength(i));
+      const double M = rules::massDiagonal(m.muDiag(i), m.link(i).inertia, sys_.data().length[i],
+                                           sys_.data().cos_psi[i]).length;  // M3
       w = std::max(w, M > 0 ? std::sqrt(m.link(i).stiffness / M) : std::numeric_limits<double>::infinity());
     }
     return w;
@@ -461,6 +485,7 @@ class Simulator {
   std::vector<double> scratch_;
   std::string nan_report_, last_error_;
   detail::Integrator* integ_ = nullptr;  ///< during run()
+  std::unique_ptr<AxialPreconditioner> prec_;  ///< during run(), BDF with the Krylov solver
 };
 
 }  // namespace sim

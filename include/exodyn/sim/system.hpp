@@ -110,9 +110,11 @@ class SimulationSystem {
     qdd_.setZero(nq);
     Q_.setZero(nq);
     Q_inputs_.setZero(nq);
-    Mff_.setZero(nf, nf);
     rhs_f_.setZero(nf);
-    llt_.compute(Matrix::Identity(nf, nf));  // sizes the factor: assigning an LLT copies its unset info() (UBSan)
+    // Sets the factor's info(): assigning an LLT copies it (UBSan). M_ff and its factor are
+    // sized on the first dense right-hand side only, so that large models stay O(n) in
+    // memory and setup (docs/simulation.md §5.4).
+    llt_.compute(Matrix::Identity(1, 1));
     link_force_.setZero(n);
     prescribed_force_.setZero(static_cast<Eigen::Index>(prescribed_.size()));
     // Rigid links do no work (l̇ = 0): their actuators F_i need no quadrature.
@@ -209,6 +211,7 @@ class SimulationSystem {
     massMatrix(model_, data_, q_);
     bias(model_, data_, q_, qd_);
     const int nf = nfree();
+    if (Mff_.rows() != nf) Mff_.setZero(nf, nf);
     for (int a = 0; a < nf; ++a) {
       const int ra = free_[static_cast<std::size_t>(a)];
       double r = Q_[ra] - data_.h[ra];
