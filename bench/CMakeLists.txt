@@ -82,10 +82,11 @@ exodyn_add_benchmark(exodyn_bench_dynamics SOURCES bench_dynamics.cpp)
 exodyn_add_benchmark(exodyn_bench_derivatives SOURCES bench_derivatives.cpp)
 
 if(TARGET exodyn_sim)
-  # The two scenarios and their right-hand sides (~2 s in Release); the option variants of
+  # The two scenarios, their right-hand sides and the cost per step of 10- and 100-link chains
+  # (~3 s in Release); the option variants of
   # the three-link run (bdf_end_only, adams) only rerun the same model and are left out.
   exodyn_add_benchmark(exodyn_bench_simulation SOURCES bench_simulation.cpp LIBS exodyn::sim
-                       FILTER "^(sim/three_link/bdf|sim/tree12/bdf|rhs/.*)$")
+                       FILTER "^(sim/three_link/bdf|sim/tree12/bdf|rhs/.*|step/chain/bdf_krylov/(10|100))$")
 else()
   message(STATUS "exodyn bench: exodyn::sim is not built (EXODYN_WITH_SIM=OFF): "
                  "exodyn_bench_simulation skipped")

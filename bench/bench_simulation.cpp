@@ -337,6 +337,7 @@ void registerAll() {
         ->RangeMultiplier(10)
         ->Range(10, 1000)
         ->UseManualTime()
+        ->Iterations(2)  // manual time per step: min_time would mean thousands of runs
         ->Complexity(benchmark::oN)
         ->Unit(benchmark::kMicrosecond);
   }

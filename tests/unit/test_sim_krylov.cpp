@@ -101,7 +101,7 @@ TEST_CASE("krylov: the O(n) preconditioner inverts the dense I - gamma J of the 
             INFO(n << " links, imposed every " << imposed_every << (mode == LengthMode::Rigid ? " (rigid)" : "")
                    << ", gamma " << g << ": rel err " << err);
             // Imposed lengths enter as a penalty (relative 1e-4 of the pivot): exact otherwise.
-            CHECK(err <= (imposed_every ? 1e-3 : 1e-10));
+            CHECK(err <= (imposed_every ? 1e-4 : 1e-10));
           }
         }
       }
@@ -119,11 +119,21 @@ TEST_CASE("krylov: BDF runs with the Krylov and the dense solver agree to the to
     int imposed_every;
   };
   for (const Case& c : {Case{exotest::chainParents(12), 0}, Case{{-1, 0, 1, 0, 3, 4}, 3}}) {
-    const auto model = exotest::makeModel(c.parents, 3);
+    auto model = exotest::makeModel(c.parents, 3);
     const int n = model.nlinks();
+    for (int i = 0; i < n; ++i) {
+      exodyn::Link L = model.link(i);
+      L.stiffness = 1e4 * (1 + 3 * (i % 4));  // 1e4 … 1e5 N/m: stiff
+      model.setLink(i, L);
+    }
     const auto in = pdInputs(n, c.imposed_every);
     auto s = exotest::randomState(model, 4);
-    for (int i = 0; i < n; ++i) s.q[model.idxPsi(i)] *= 0.3;
+    s.qd *= 0.3;
+    for (int i = 0; i < n; ++i) {
+      s.q[model.idxPsi(i)] *= 0.3;
+      s.q[model.idxLength(i)] = 1.002 * model.link(i).rest_length;
+      s.qd[model.idxLength(i)] = 0.0;
+    }
     SimulationOptions o;
     o.t_end = 0.3;
     o.dt_out = 0.05;
@@ -139,6 +149,7 @@ TEST_CASE("krylov: BDF runs with the Krylov and the dense solver agree to the to
         q[k].push_back(smp.system.q());
         return true;
       });
+      INFO(res[k].flag_name << ": " << res[k].message);
       REQUIRE(res[k].ok());
       CHECK(res[k].stats.linear_solver == o.linear_solver);
     }
@@ -149,7 +160,7 @@ TEST_CASE("krylov: BDF runs with the Krylov and the dense solver agree to the to
     INFO(n << " links: max |q_dense - q_krylov| " << worst << "; krylov steps " << st.steps << ", newton "
            << st.nonlin_iters << ", gmres " << st.lin_iters << ", psetups " << st.prec_evals << "; dense steps "
            << res[0].stats.steps);
-    CHECK(worst <= 1e-6);
+    CHECK(worst <= 1e-8);  // rtol 1e-10: 2e-10 and 2e-11 measured
     CHECK(st.jac_evals == 0);
     CHECK(st.prec_evals > 0);
     CHECK(st.jtimes_evals == st.lin_iters);
