@@ -187,7 +187,11 @@ class SimulationSystem {
   }
 
   /// Use the dense Cholesky of M_ff instead of the O(n) path (for tests and comparisons).
-  void useDense(bool dense) { dense_ = dense; }
+  /// Sizes the dense workspace here, so that the dense right-hand side allocates nothing.
+  void useDense(bool dense) {
+    dense_ = dense;
+    if (dense) sizeDense();
+  }
 
  private:
   /// O(n) (docs/simulation.md §3.1): forwardDynamicsRecursive, or with imposed lengths the
@@ -206,12 +210,20 @@ class SimulationSystem {
     return true;
   }
 
+  /// M_ff and its Cholesky at their size (on the first dense use only: O(n²) memory).
+  void sizeDense() {
+    const int nf = nfree();
+    if (Mff_.rows() == nf) return;
+    Mff_.setZero(nf, nf);
+    llt_.compute(Matrix::Identity(nf, nf));
+  }
+
   /// Dense: M_ff q̈_f = Q_f − h_f − M_fp q̈_p by Cholesky; F_p = (M q̈ + h)_{l_p}.
   bool rhsDense() {
     massMatrix(model_, data_, q_);
     bias(model_, data_, q_, qd_);
     const int nf = nfree();
-    if (Mff_.rows() != nf) Mff_.setZero(nf, nf);
+    sizeDense();
     for (int a = 0; a < nf; ++a) {
       const int ra = free_[static_cast<std::size_t>(a)];
       double r = Q_[ra] - data_.h[ra];
