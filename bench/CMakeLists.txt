@@ -86,7 +86,7 @@ if(TARGET exodyn_sim)
   # (~3 s in Release); the option variants of
   # the three-link run (bdf_end_only, adams) only rerun the same model and are left out.
   exodyn_add_benchmark(exodyn_bench_simulation SOURCES bench_simulation.cpp LIBS exodyn::sim
-                       FILTER "^(sim/three_link/bdf|sim/tree12/bdf|rhs/.*|step/chain/bdf_krylov/(10|100))$")
+                       FILTER "^(sim/three_link/bdf|sim/tree12/bdf|rhs/.*|step/chain/bdf_krylov/(10|100)/.*)$")
 else()
   message(STATUS "exodyn bench: exodyn::sim is not built (EXODYN_WITH_SIM=OFF): "
                  "exodyn_bench_simulation skipped")
