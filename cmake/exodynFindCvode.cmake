@@ -1,6 +1,6 @@
 # Fallback for exodyn::sim when SUNDIALS' CMake package (SUNDIALSConfig.cmake) is not
 # installed: finds CVODE 6's headers and its library directly. libsundials_cvode bundles the
-# modules exodyn::sim uses (serial vector, dense matrix and linear solver, fixed-point
+# modules exodyn::sim uses (serial vector, dense matrix and linear solver, SPGMR, fixed-point
 # nonlinear solver), so each SUNDIALS::<component> of EXODYN_SUNDIALS_COMPONENTS becomes an
 # imported target for that one library; SUNDIALS::arkode is ARKODE's own library
 # (libsundials_arkode.so.5 of SUNDIALS 6, Debian: libsundials-arkode5), for `method: erk`.
