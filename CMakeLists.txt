@@ -53,7 +53,8 @@ target_link_libraries(exodyn INTERFACE Eigen3::Eigen)
 option(EXODYN_WITH_SIM "Build exodyn::sim (include/exodyn/sim, needs SUNDIALS 6 CVODE)" ON)
 # CVODES (CVODE with forward sensitivities, a superset of CVODE's API, sim/sensitivity.hpp)
 # rather than CVODE: linking both would give every CVode* symbol twice.
-set(EXODYN_SUNDIALS_COMPONENTS cvodes arkode nvecserial sunmatrixdense sunlinsoldense sunnonlinsolfixedpoint)
+set(EXODYN_SUNDIALS_COMPONENTS cvodes arkode nvecserial sunmatrixdense sunlinsoldense sunlinsolspgmr
+                               sunnonlinsolfixedpoint)
 if(EXODYN_WITH_SIM)
   find_package(SUNDIALS 6 QUIET NO_MODULE COMPONENTS ${EXODYN_SUNDIALS_COMPONENTS})
   if(NOT SUNDIALS_FOUND)  # no SUNDIALSConfig.cmake: CVODE's headers and library directly
