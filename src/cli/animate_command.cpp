@@ -158,7 +158,7 @@ int runAnimate(const AnimateArgs& a) {
   const std::string html = viewerHtml(data);
   if (kind != "html") return exportViewer(html, data, kind, a.output, ex);
   OutputFile out;
-  if (!out.open(a.output, &error) || !out.write(html) || !out.commit(&error)) {
+  if (!out.open(a.output, &error) || (out.write(html), !out.commit(&error))) {  // commit() names a failed write
     std::cerr << "exosim: " << error << '\n';
     return kExitIo;
   }

@@ -139,7 +139,7 @@ struct TempDir {
 int writeOutput(const std::string& bytes, const std::string& output) {
   OutputFile out;
   std::string error;
-  if (!out.open(output, &error) || !out.write(bytes) || !out.commit(&error)) {
+  if (!out.open(output, &error) || (out.write(bytes), !out.commit(&error))) {  // commit() names a failed write
     std::cerr << "exosim: " << (error.empty() ? "cannot write '" + output + "'" : error) << '\n';
     return kExitIo;
   }

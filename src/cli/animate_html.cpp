@@ -301,7 +301,7 @@ int RunViewer::write(bool quiet) {
               << " samples is shown (docs/viewer.md, \"Large runs\")\n";
   OutputFile out;
   std::string error;
-  if (!out.open(path_, &error) || !out.write(viewerHtml(data)) || !out.commit(&error)) {
+  if (!out.open(path_, &error) || (out.write(viewerHtml(data)), !out.commit(&error))) {  // commit() names a failed write
     std::cerr << "exosim: " << error << '\n';
     return kExitIo;
   }

@@ -100,16 +100,20 @@ std::string directoryOf(const std::string& path) {
 
 }  // namespace
 
+bool checkYamlText(const std::string& text, Diagnostics& diag) {
+  const std::string why = notYamlText(text);
+  if (why.empty()) return true;
+  diag.error(textMark(text, why), "", "not a YAML text file: " + why.substr(why.find(':') + 2));
+  return false;
+}
+
 LoadResult loadConfig(const std::string& text, const std::string& source, const LoadOptions& options) {
   LoadResult res{std::nullopt, Diagnostics(source)};
   Config cfg;
   cfg.source = source;
   ReadContext ctx{res.diagnostics, cfg.marks};
   YAML::Node doc;
-  if (const std::string why = notYamlText(text); !why.empty()) {
-    res.diagnostics.error(textMark(text, why), "", "not a YAML text file: " + why.substr(why.find(':') + 2));
-    return res;
-  }
+  if (!checkYamlText(text, res.diagnostics)) return res;
   try {
     bool stuck = false;
     const std::vector<YAML::Mark> starts = documentStarts(text, &stuck);

@@ -106,6 +106,12 @@ struct LoadResult {
 LoadResult loadConfig(const std::string& text, const std::string& source,
                       const LoadOptions& options = {});
 
+/// Checks that `text` can be YAML text before yaml-cpp reads it (which would report binary
+/// garbage as odd syntax): at its first NUL byte or invalid UTF-8, reports "not a YAML text
+/// file: a NUL byte (a binary file?)" or "...: invalid UTF-8 (byte 0xe9; ...)" into `diag`,
+/// located, and returns false. For configs and study files (sweep_study.cpp).
+bool checkYamlText(const std::string& text, Diagnostics& diag);
+
 /// What `exosim run` needs beyond a loadable config: simulation.t_end. If it is missing,
 /// prints the located error to `err` and returns false (simulation_block.cpp, with the
 /// other checks of the `simulation:` block; the option ranges are exodyn's).

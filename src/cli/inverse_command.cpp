@@ -90,8 +90,12 @@ int runInverse(const InverseArgs& args) {
   out.write(writer->headerAtEnd() ? tail + rows : rows + tail);
   if (!args.summary.empty()) summary.write(sizingJson(cfg, motion, r, args.settings, args.motion));
   if (!args.report.empty()) report.write(sizingMarkdown(cfg, motion, r, args.settings, args.motion));
-  if (out.failed() || summary.failed() || report.failed() || !out.commit(&error) ||
-      (!args.summary.empty() && !summary.commit(&error)) || (!args.report.empty() && !report.commit(&error))) {
+  // A failed write (a full disk, `ulimit -f`) is named by commit(), which also removes
+  // that temporary; the others are removed by their destructors.
+  for (OutputFile* f : {&out, &summary, &report})
+    if (f->failed() && error.empty()) f->commit(&error);
+  if (!error.empty() || !out.commit(&error) || (!args.summary.empty() && !summary.commit(&error)) ||
+      (!args.report.empty() && !report.commit(&error))) {
     std::cerr << "exosim: " << error << '\n';
     return kExitIo;
   }

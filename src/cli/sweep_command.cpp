@@ -132,7 +132,8 @@ const char* signalName(int sig) { return sig == SIGTERM ? "SIGTERM" : "SIGINT"; 
 
 int runSweepCommand(const SweepArgs& args) {
   std::string text, error;
-  if (!readTextFile(args.study, &text, &error)) {
+  // A study file has a config's size cap (exit 4 beyond it, rather than memory filled).
+  if (!readTextFile(args.study, &text, &error, kMaxConfigFileSize, "a study file")) {
     std::cerr << "exosim: " << error << '\n';
     return kExitIo;
   }

@@ -10,6 +10,7 @@
 #include <set>
 #include <unordered_set>
 
+#include "config.hpp"
 #include "json.hpp"
 #include "key_path.hpp"
 #include "schema.hpp"
@@ -475,6 +476,7 @@ StudyLoad loadStudy(const std::string& text, const std::string& source) {
   Study s;
   s.source = source;
   YAML::Node doc;
+  if (!checkYamlText(text, res.diagnostics)) return res;  // binary bytes: not "syntax error"
   try {
     bool stuck = false;
     const std::vector<YAML::Mark> starts = documentStarts(text, &stuck);
