@@ -132,7 +132,11 @@ if CASE == "exit_codes":
             if row not in text:
                 fail("%s has no row %r (the table of src/cli/exit_codes.hpp, as --help prints it)" % (doc, row))
     # Every subcommand's help ends with the same table.
-    for sub in ("eval", "validate", "template", "equations"):
+    listed = [l.split()[0] for l in out.split("Subcommands:\n")[1].split("\n\n")[0].splitlines()
+              if l.startswith("  ") and not l.startswith("   ")]
+    if not {"eval", "validate", "template", "equations", "inverse", "animate"} <= set(listed):
+        fail("--help lists the subcommands %s" % listed)
+    for sub in listed:
         rc, out2, err, _ = run([sub, "--help"])
         if rc != 0 or section.strip() not in out2:
             fail("%s --help lacks the table of exit codes" % sub)

@@ -1,7 +1,9 @@
 # The robustness suite (issue #11; included at the end of tests/cli/CMakeLists.txt): exosim
 # at the edges, each case of check_robust.py one test robust.CASE with the label `robust`
 # (ctest -L robust; about 30 s in all on 2 busy cores). Each asserts exit code, message and
-# files (nothing half-written, an old file intact, no temporary left).
+# files (nothing half-written, an old file intact, no temporary left). robust.codes_by_cause
+# (check_exit_codes.py): every exit code of every subcommand by its causes, and a SIGINT or
+# SIGTERM in each.
 if(DEFINED EXOSIM_TEST_PYTHON)
   set(robust_cases exit_codes table_unreadable top_level utf8_key config_cap binary out_of_memory
                    large sigint_loading sigint_writing warnings template_prescribed)
@@ -14,4 +16,10 @@ if(DEFINED EXOSIM_TEST_PYTHON)
               ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/robust_work/${case} ${case})
     set_tests_properties(robust.${case} PROPERTIES LABELS robust TIMEOUT 120 SKIP_RETURN_CODE 77)
   endforeach()
+  # Every exit code of every subcommand by its cause, and SIGINT/SIGTERM in each
+  # (check_exit_codes.py; about 10 s).
+  add_test(NAME robust.codes_by_cause
+    COMMAND ${EXOSIM_TEST_PYTHON} ${CMAKE_CURRENT_LIST_DIR}/check_exit_codes.py $<TARGET_FILE:exosim>
+            ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/robust_work/codes_by_cause)
+  set_tests_properties(robust.codes_by_cause PROPERTIES LABELS robust TIMEOUT 180)
 endif()
