@@ -123,7 +123,7 @@ write("slow_study.yaml", "config: %s\nset: {simulation.t_end: 15, simulation.dt_
                          "  - path: links[0].mass\n    range: {from: 7, to: 9, steps: 8}\n"
                          "  - path: links[1].stiffness\n    values: [5.0e4, 1.0e5, 2.0e5, 4.0e5, 8.0e5]\n"
                          "metrics: [W_in]\n" % os.path.join(REPO, "examples/three_link.yaml"))
-HAS_RUN = "\n  run " in exosim(["--help"])[1]
+HAS_RUN = "\n  run " in exosim(["--help"])[1]  # robust.cmake adds this test only with exodyn::sim
 if HAS_RUN:
     for args in (["sweep", "study.yaml", "-o", "s_all", "-q", "-j", "1"],
                  ["sweep", "study.yaml", "-o", "s_half", "-q", "-j", "1", "--shard", "1/2"]):

@@ -17,9 +17,11 @@ if(DEFINED EXOSIM_TEST_PYTHON)
     set_tests_properties(robust.${case} PROPERTIES LABELS robust TIMEOUT 120 SKIP_RETURN_CODE 77)
   endforeach()
   # Every exit code of every subcommand by its cause, and SIGINT/SIGTERM in each
-  # (check_exit_codes.py; about 10 s).
-  add_test(NAME robust.codes_by_cause
-    COMMAND ${EXOSIM_TEST_PYTHON} ${CMAKE_CURRENT_LIST_DIR}/check_exit_codes.py $<TARGET_FILE:exosim>
-            ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/robust_work/codes_by_cause)
-  set_tests_properties(robust.codes_by_cause PROPERTIES LABELS robust TIMEOUT 180)
+  # (check_exit_codes.py; about 10 s). Its inputs of inverse and animate are run outputs.
+  if(TARGET exodyn::sim)
+    add_test(NAME robust.codes_by_cause
+      COMMAND ${EXOSIM_TEST_PYTHON} ${CMAKE_CURRENT_LIST_DIR}/check_exit_codes.py $<TARGET_FILE:exosim>
+              ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/robust_work/codes_by_cause)
+    set_tests_properties(robust.codes_by_cause PROPERTIES LABELS robust TIMEOUT 180)
+  endif()
 endif()
