@@ -1,19 +1,29 @@
 // libFuzzer target: the motion files of `exosim inverse` (src/cli/motion_file.hpp), then,
 // for a motion that parses, its preparation against a fixed two-link leg (joint angles or
 // absolute angles, lengths, differentiation, the filter when the first byte says so) and the
-// inverse dynamics of every sample (src/cli/inverse_core.hpp). tools/ci/fuzz.sh runs it.
+// inverse dynamics of every sample (src/cli/inverse_core.hpp). First the same text is read
+// as `exosim animate` reads a run output (the same parser, one sample enough, the form
+// checked against the name's extension: bits 5-6 of the first byte pick csv, jsonl or sto;
+// src/cli/animate_read.cpp) and, when it reads, checked against the leg and laid out as the
+// viewer's data (buildViewerData, src/cli/animate_html.cpp; bit 7: at most 3 samples kept).
+// The three formats of both readers: exosim's CSV, JSON Lines and OpenSim Storage (.sto/.mot).
+// tools/ci/fuzz.sh runs it.
 //
 // Beyond the sanitizers' findings, a broken promise aborts:
 //   * a motion that parses has at least 2 samples, strictly increasing finite times, finite
 //     values, one name per column and increasing line numbers;
-//   * a motion that fails to parse or to prepare has at least one message.
+//   * a motion that fails to parse or to prepare has at least one message;
+//   * a run output that animate refuses has at least one message; one that it takes has
+//     viewer data (JSON) with at most the run's samples, the first and the last kept.
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <string>
+#include <vector>
 
+#include "animate.hpp"
 #include "config.hpp"
 #include "inverse_core.hpp"
 #include "motion_file.hpp"
@@ -43,12 +53,42 @@ const exosim::Config& leg() {
   }();
   return cfg;
 }
+/// exosim animate's reading of a run output (animate_command.cpp), then the viewer's data.
+void animateRead(std::uint8_t mode, const std::string& text) {
+  const int f = (mode >> 5) & 3;
+  const exosim::OutputFormat format = f == 1 ? exosim::OutputFormat::JsonLines : f == 2 ? exosim::OutputFormat::Sto : exosim::OutputFormat::Csv;
+  exosim::RunTable table;
+  std::vector<std::string> errors;
+  if (!exosim::readRunTable(text, "run.out", format, &table, &errors)) {
+    if (errors.empty()) broken("a run output that animate does not read has no message");
+    return;
+  }
+  if (table.rows() < 1 || table.columns.empty() || table.columns[0] != "t" ||
+      table.values.size() != table.rows() * table.columns.size() || table.column_pos.size() != table.columns.size())
+    broken("a run table's shapes");
+  if (table.rows() > 4000 || table.columns.size() > 64) return;  // keep each input fast
+  exosim::ViewerOptions options;
+  if (mode & 128) options.max_samples = 3;
+  exosim::ViewerData data;
+  errors.clear();
+  if (!exosim::buildViewerData(leg(), table, options, &data, &errors)) {
+    if (errors.empty()) broken("a run output that the viewer refuses has no message");
+    return;
+  }
+  if (data.json.empty() || data.samples != table.rows() || data.kept < 1 || data.kept > data.samples || data.stride < 1)
+    broken("the viewer's data");
+}
 }  // namespace
+
+// The fuzzer links animate_html.cpp without the generated page (viewer_template.cpp): the
+// page's text is not fuzzed, only the data that goes into it.
+const char* exosim::viewerTemplate() { return "<script>@EXODYN_DATA@</script>"; }
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   if (size == 0) return 0;
   const std::uint8_t mode = data[0];
   const std::string text(reinterpret_cast<const char*>(data + 1), size - 1);
+  animateRead(mode, text);
   exosim::MotionTable table;
   exosim::Diagnostics diag("motion.csv");
   if (!exosim::parseMotion(text, &table, &diag)) {

@@ -33,6 +33,7 @@ FUZZERS=(
   "fuzz_config|1|fuzz/config.dict|examples/*.yaml tests/cli/good/*.yaml tests/cli/bad/*.yaml tests/cli/features/*.yaml fuzz/seeds/config/*"
   "fuzz_table|0||fuzz/seeds/table/* tests/cli/tables/*.csv"
   "fuzz_motion|1||fuzz/seeds/motion/*"
+  "fuzz_study|1|fuzz/study.dict|examples/studies/*.yaml tests/cli/study/*.yaml tests/cli/study_bad/*.yaml fuzz/seeds/study/*"
 )
 
 start=$SECONDS
