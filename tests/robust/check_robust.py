@@ -16,7 +16,8 @@ intact, no temporary left). The cases:
   binary         random bytes, NUL bytes: "not a YAML text file", exit 2
   out_of_memory  eval --mass-matrix of 10,000 links under a 1 GiB address-space cap: exit 5
   large          validate and eval of 1000 links (<= 0.5 s target, asserted <= 5 s) and of
-                 10,000 links within 1 GiB (<= 5 s target, asserted <= 30 s)
+                 10,000 links within 1 GiB (<= 5 s target, asserted <= 30 s); run of 1000
+                 links up to its first step (<= 1 s target, asserted <= 10 s)
   sigint_loading SIGINT at random moments of loading and validation: always exit 130 and
                  the message (or exit 0 when it came too late)
   sigint_writing SIGINT at random moments of writing `template -o`: the old file or the
@@ -266,6 +267,18 @@ elif CASE == "large":
             print("check_robust large: %s of %d links: %.2f s" % (sub, n, wall))
             if wall > budget:
                 fail("%s of %d links took %.1f s (> %.0f s)" % (sub, n, wall, budget))
+    # exosim run's start at 1000 links (loading, checks, the solver's setup, the output
+    # estimate; issue #11 saw 86 s before the first step): stopped by --max-output 1 just
+    # before its first step (<= 1 s target, asserted <= 10 s). Only with exodyn::sim.
+    if run(["run", "--help"])[0] == 0:
+        t0 = time.monotonic()
+        rc, out, err, _ = run(["run", os.path.join(WORK, "c1000.yaml"), "-o", os.path.join(WORK, "r.csv"),
+                               "--max-output", "1"])
+        wall = time.monotonic() - t0
+        expect(rc, 5, err, "more than --max-output")
+        print("check_robust large: run of 1000 links up to its first step: %.2f s" % wall)
+        if wall > 10:
+            fail("run of 1000 links took %.1f s to its first step (> 10 s)" % wall)
 
 elif CASE == "sigint_loading":
     cfg = write("c.yaml", chain(6000))
