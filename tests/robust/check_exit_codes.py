@@ -7,7 +7,8 @@ One row of CASES per (subcommand, cause): the arguments, the exit code the table
 what the message must say (the cause; for a config, study or motion error its
 file:line:col and key path). For every row that fails, also: nothing on stdout, no
 temporary file left beside the outputs, and an existing output file (PRECIOUS, written
-before the row) keeps its content. Exit 3 (a run that failed) keeps the rows up to the
+before the row) keeps its content; a success replaces an existing output (mode 0600) and keeps
+its mode. Exit 3 (a run that failed) keeps the rows up to the
 failure, as the table says. Then SIGINT/SIGTERM once in each subcommand while it works:
 130/143 and "interrupted by SIGINT/SIGTERM", or, when the signal came before exosim's first
 instruction or after its work, the signal's default death with nothing said or a complete
@@ -280,7 +281,7 @@ if HAS_RUN:
 # Successes (0), each once: what the failing rows above are measured against.
 SUCCESSES = [
     ["eval", "good.yaml"], ["eval", "-"], ["validate", "good.yaml"], ["run", "good.yaml", "-o", "ok.csv"],
-    ["template", "-o", "ok_t.yaml"], ["equations", "good.yaml", "-o", "ok_e.txt"],
+    ["template", "-o", "ok_t.yaml", "--force"], ["equations", "good.yaml", "-o", "ok_e.txt"],
     ["inverse", "good.yaml", "--motion", "motion.csv", "-o", "ok_i.csv", "--summary", "ok_s.json"],
     ["animate", "motion.csv", "--config", "good.yaml", "-o", "ok.html", "--quiet"],
 ]
@@ -298,9 +299,18 @@ for sub in listed:
 
 t0 = time.monotonic()
 for args in SUCCESSES:
+    # An existing output (mode 0600) is replaced and keeps its mode (issue #11: 600 -> 644).
+    replaced = [args[k + 1] for k, a in enumerate(args) if a in ("-o", "--summary") and args[0] != "sweep"]
+    for f in replaced:
+        write(f, "old\n")
+        os.chmod(W(f), 0o600)
     rc, out, err = exosim(args, stdin=GOOD.encode() if args[-1] == "-" else None)
     if rc != 0:
         failures.append("success %s: exit %d: %r" % (" ".join(args), rc, err[-300:]))
+    for f in replaced:
+        if open(W(f)).read() == "old\n" or os.stat(W(f)).st_mode & 0o777 != 0o600:
+            failures.append("success %s: %s not replaced, or its mode %o not kept"
+                            % (" ".join(args), f, os.stat(W(f)).st_mode & 0o777))
 
 skipped = 0
 for sub, cause, args, code, needles, opt in CASES:
