@@ -52,11 +52,12 @@ def cap_file_size(limit):
     return pre
 
 
-def exosim(args, stdin=None, preexec_fn=None, stdout_file=None, timeout=60):
+def exosim(args, stdin=None, preexec_fn=None, stdout_file=None, timeout=60, env=None):
     out = open(stdout_file, "wb") if stdout_file else subprocess.PIPE
     try:
         p = subprocess.run([EXOSIM] + args, input=stdin, stdout=out, stderr=subprocess.PIPE,
-                           preexec_fn=preexec_fn, timeout=timeout, cwd=WORK)
+                           preexec_fn=preexec_fn, timeout=timeout, cwd=WORK,
+                           env=dict(os.environ, **env) if env else None)
     finally:
         if stdout_file:
             out.close()
@@ -224,6 +225,8 @@ CASES = [
      ["cannot read 'no_such.yaml'"], {"out": "a.html"}),
     ("animate", "output a directory", ["animate", "motion.csv", "--config", "good.yaml", "-o", "outdir.html"], 4,
      ["Is a directory"], {"mkdir": "outdir.html"}),
+    ("animate", "export without Chromium", ["animate", "motion.csv", "--config", "good.yaml", "-o", "a.gif"], 4,
+     ["needs Chromium to draw the frames, and none was found"], {"out": "a.gif", "env": {"EXOSIM_CHROMIUM": "/nonexistent/chromium"}}),
     ("animate", "output over ulimit -f", ["animate", "motion.csv", "--config", "good.yaml", "-o", "a.html"], 4,
      ["File too large"], {"out": "a.html", "pre": cap_file_size(4000)}),
     # --- limits (5): nothing written
@@ -325,7 +328,8 @@ for sub, cause, args, code, needles, opt in CASES:
         os.makedirs(W(opt["mkdir"]), exist_ok=True)
     stdout_file = opt.get("stdout_file")
     t_row = time.monotonic()
-    rc, out, err = exosim(args, stdin=opt.get("stdin"), preexec_fn=opt.get("pre"), stdout_file=stdout_file)
+    rc, out, err = exosim(args, stdin=opt.get("stdin"), preexec_fn=opt.get("pre"), stdout_file=stdout_file,
+                          env=opt.get("env"))
     t_row = time.monotonic() - t_row
     if t_row > 0.5:
         print("check_exit_codes: %s took %.2f s" % (name, t_row))
