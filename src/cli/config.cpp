@@ -101,6 +101,13 @@ std::string directoryOf(const std::string& path) {
 
 }  // namespace
 
+bool checkYamlText(const std::string& text, Diagnostics& diag) {
+  const std::string why = notYamlText(text);
+  if (why.empty()) return true;
+  diag.error(textMark(text, why), "", "not a YAML text file: " + why.substr(why.find(':') + 2));
+  return false;
+}
+
 /// What parsing a config's text gives (ParsedConfig): the tree, with the messages so far.
 struct ParsedConfig::Parsed {
   std::string source;
@@ -132,10 +139,7 @@ std::shared_ptr<ParsedConfig::Parsed> parseConfig(const std::string& text, const
   p->unshare_diagnostics = Diagnostics(source);
   p->base_dir = directoryOf(source == "<stdin>" ? "" : source);
   Diagnostics& diag = p->diagnostics;
-  if (const std::string why = notYamlText(text); !why.empty()) {
-    diag.error(textMark(text, why), "", "not a YAML text file: " + why.substr(why.find(':') + 2));
-    return p;
-  }
+  if (!checkYamlText(text, diag)) return p;
   try {
     bool stuck = false;
     const std::vector<YAML::Mark> starts = documentStarts(text, &stuck);
