@@ -117,6 +117,7 @@ TEST_CASE("trajectories: every method matches DOP853 references to 1e-7 at every
         ++k;
         return true;
       });
+      INFO(r.message);
       REQUIRE(r.ok());
       CHECK(k == n_samples);
       if (run.linear_solver == LS::Krylov) CHECK(r.stats.linear_solver == LS::Krylov);
