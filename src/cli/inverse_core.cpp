@@ -314,9 +314,11 @@ InverseResult inverseDynamicsOf(const Config& cfg, const PreparedMotion& motion)
     }
     for (int i = 0; i < n; ++i)
       for (int a = 0; a < 3; ++a) put(inv.reactionsInParentFrame()(a, i));
-    r.effort.row(s) = inv.efforts().transpose();
-    r.speed.row(s) = inv.speeds().transpose();
-    r.power.row(s) = inv.powers().transpose();
+    if (na > 0) {  // no actuators: the s-by-0 matrices have no data (row(s) would offset null)
+      r.effort.row(s) = inv.efforts().transpose();
+      r.speed.row(s) = inv.speeds().transpose();
+      r.power.row(s) = inv.powers().transpose();
+    }
     r.residual.row(s) = inv.residuals().transpose();
     r.Q.row(s) = inv.generalizedForces().transpose();
   }
