@@ -18,28 +18,16 @@
 
 #include <exodyn/validate.hpp>
 
+#include "fuzz_common.hpp"
 #include "config.hpp"
 #include "config_args.hpp"
 #include "eval.hpp"
 
-namespace {
-[[noreturn]] void broken(const char* what) {
-  std::fprintf(stderr, "fuzz_config: broken invariant: %s\n", what);
-  std::abort();
-}
+const char* const exofuzz::kFuzzerName = "fuzz_config";
 
-/// Well-formed UTF-8 (what exosim's messages must be, whatever the input's bytes).
-bool validUtf8(const std::string& s) {
-  for (std::size_t i = 0; i < s.size();) {
-    const auto c = static_cast<unsigned char>(s[i]);
-    const std::size_t len = c < 0x80 ? 1 : c >= 0xc2 && c <= 0xdf ? 2 : c >= 0xe0 && c <= 0xef ? 3 : c >= 0xf0 && c <= 0xf4 ? 4 : 0;
-    if (len == 0 || i + len > s.size()) return false;
-    for (std::size_t k = 1; k < len; ++k)
-      if ((static_cast<unsigned char>(s[i + k]) & 0xc0) != 0x80) return false;
-    i += len;
-  }
-  return true;
-}
+namespace {
+using exofuzz::broken;
+using exofuzz::validUtf8;
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {

@@ -23,16 +23,16 @@
 #include <string>
 #include <vector>
 
+#include "fuzz_common.hpp"
 #include "animate.hpp"
 #include "config.hpp"
 #include "inverse_core.hpp"
 #include "motion_file.hpp"
 
+const char* const exofuzz::kFuzzerName = "fuzz_motion";
+
 namespace {
-[[noreturn]] void broken(const char* what) {
-  std::fprintf(stderr, "fuzz_motion: broken invariant: %s\n", what);
-  std::abort();
-}
+using exofuzz::broken;
 
 const char* const kLeg = R"(angles: deg
 chart: {pole: -y, azimuth_zero: -z}

@@ -28,30 +28,18 @@
 #include <string>
 #include <vector>
 
+#include "fuzz_common.hpp"
 #include "config.hpp"
 #include "json.hpp"
 #include "key_path.hpp"
 #include "schema.hpp"
 #include "sweep_study.hpp"
 
-namespace {
-[[noreturn]] void broken(const char* what) {
-  std::fprintf(stderr, "fuzz_study: broken invariant: %s\n", what);
-  std::abort();
-}
+const char* const exofuzz::kFuzzerName = "fuzz_study";
 
-/// Well-formed UTF-8 (what exosim's messages must be, whatever the input's bytes).
-bool validUtf8(const std::string& s) {
-  for (std::size_t i = 0; i < s.size();) {
-    const auto c = static_cast<unsigned char>(s[i]);
-    const std::size_t len = c < 0x80 ? 1 : c >= 0xc2 && c <= 0xdf ? 2 : c >= 0xe0 && c <= 0xef ? 3 : c >= 0xf0 && c <= 0xf4 ? 4 : 0;
-    if (len == 0 || i + len > s.size()) return false;
-    for (std::size_t k = 1; k < len; ++k)
-      if ((static_cast<unsigned char>(s[i + k]) & 0xc0) != 0x80) return false;
-    i += len;
-  }
-  return true;
-}
+namespace {
+using exofuzz::broken;
+using exofuzz::validUtf8;
 
 /// The most design points expanded per input (expandDesign allows 10 million: too slow here).
 constexpr double kMaxExpanded = 2000;

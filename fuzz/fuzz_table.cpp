@@ -16,13 +16,13 @@
 #include <string>
 #include <vector>
 
+#include "fuzz_common.hpp"
 #include "table_csv.hpp"
 
+const char* const exofuzz::kFuzzerName = "fuzz_table";
+
 namespace {
-[[noreturn]] void broken(const char* what) {
-  std::fprintf(stderr, "fuzz_table: broken invariant: %s\n", what);
-  std::abort();
-}
+using exofuzz::broken;
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
