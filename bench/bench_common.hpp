@@ -142,4 +142,15 @@ inline void addBuildContext() {
                                            " (SIMD: " + Eigen::SimdInstructionSetsInUse() + ")");
 }
 
+/// The end of every benchmark's main(): the build facts, Google Benchmark's own arguments
+/// (an unknown one is an error: exit 1), then the registered benchmarks.
+inline int runBenchmarks(int argc, char** argv) {
+  addBuildContext();
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}
+
 }  // namespace exodyn_bench

@@ -95,10 +95,5 @@ int main(int argc, char** argv) {
   benchmark::RegisterBenchmark("fdd/exodyn_autodiff/n:1", &runAutoDiff<1>)->Unit(benchmark::kMicrosecond);
   benchmark::RegisterBenchmark("fdd/exodyn_autodiff/n:3", &runAutoDiff<3>)->Unit(benchmark::kMicrosecond);
   benchmark::RegisterBenchmark("fdd/exodyn_autodiff/n:12", &runAutoDiff<12>)->Unit(benchmark::kMicrosecond);
-  exodyn_bench::addBuildContext();
-  benchmark::Initialize(&argc, argv);
-  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
-  benchmark::RunSpecifiedBenchmarks();
-  benchmark::Shutdown();
-  return 0;
+  return exodyn_bench::runBenchmarks(argc, argv);
 }

@@ -167,10 +167,5 @@ void registerAll() {
 
 int main(int argc, char** argv) {
   registerAll();
-  exodyn_bench::addBuildContext();
-  benchmark::Initialize(&argc, argv);
-  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
-  benchmark::RunSpecifiedBenchmarks();
-  benchmark::Shutdown();
-  return 0;
+  return exodyn_bench::runBenchmarks(argc, argv);
 }

@@ -122,10 +122,5 @@ int main(int argc, char** argv) {
     benchmark::RegisterBenchmark((np ? "sensrhs/leg3/p2" : "sensrhs/leg3/rhs"),
                                  [np](benchmark::State& st) { sensRhs(st, leg, np); })
         ->Unit(benchmark::kMicrosecond);
-  exodyn_bench::addBuildContext();
-  benchmark::Initialize(&argc, argv);
-  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
-  benchmark::RunSpecifiedBenchmarks();
-  benchmark::Shutdown();
-  return 0;
+  return exodyn_bench::runBenchmarks(argc, argv);
 }
