@@ -70,10 +70,6 @@ std::string signalYaml(const Config& cfg, const exodyn::Signal& s, const KeyPath
   return "0";
 }
 
-std::string vec(const Eigen::Vector3d& v) {  // + 0.0: no -0 from a negated axis
-  return "[" + num(v[0] + 0.0) + ", " + num(v[1] + 0.0) + ", " + num(v[2] + 0.0) + "]";
-}
-
 std::string torqueYaml(const Config& cfg, const exodyn::Torque& t, const KeyPath& path);
 
 /// Link i's joint with its axes as vectors and its declared motors (`null`: none).
@@ -83,8 +79,8 @@ std::string jointYaml(const Config& cfg, int i) {
   const bool hinge = j.kind == exodyn::JointKind::Hinge;
   std::string y = "{type: ";
   if (is_chart) y += "chart";
-  else if (hinge) y += "hinge, axis: " + vec(j.axis1) + ", rod: " + vec(j.rod_axis);
-  else y += "universal, axes: [" + vec(j.axis1) + ", " + vec(j.axis2) + "], rod: " + vec(j.rod_axis);
+  else if (hinge) y += "hinge, axis: " + vectorText(j.axis1) + ", rod: " + vectorText(j.rod_axis);
+  else y += "universal, axes: [" + vectorText(j.axis1) + ", " + vectorText(j.axis2) + "], rod: " + vectorText(j.rod_axis);
   bool declared[2] = {false, false};
   for (const exodyn::MotionActuator& a : cfg.actuators)
     if (a.kind == exodyn::MotionActuator::Kind::JointMotor && a.link == i) declared[a.axis] = true;
@@ -123,7 +119,7 @@ std::string effectiveConfigYaml(const Config& cfg) {
   const Eigen::Vector3d g = cfg.chart.transpose() * m.gravity();  // in the user's world
   y += "gravity: [" + num(g[0]) + ", " + num(g[1]) + ", " + num(g[2]) + "]\n";
   if (cfg.chart_given)
-    y += "chart: {pole: " + vec(cfg.chart.row(2).transpose()) + ", azimuth_zero: " + vec(cfg.chart.row(0).transpose()) +
+    y += "chart: {pole: " + vectorText(cfg.chart.row(2).transpose()) + ", azimuth_zero: " + vectorText(cfg.chart.row(0).transpose()) +
          "}\n";
   y += "links:\n";
   for (int i = 0; i < n; ++i) {

@@ -29,6 +29,10 @@ std::string shortestDecimal(double v) {
   return s;
 }
 
+std::string vectorText(const Eigen::Vector3d& v) {
+  return "[" + shortestDecimal(v[0] + 0.0) + ", " + shortestDecimal(v[1] + 0.0) + ", " + shortestDecimal(v[2] + 0.0) + "]";
+}
+
 std::string JsonWriter::number(double v) {
   if (!std::isfinite(v)) throw std::domain_error("JSON has no number " + shortestDecimal(v));
   // to_chars writes "1e+05", "-0", "3": all valid JSON numbers.

@@ -15,6 +15,9 @@ namespace exosim {
 std::string shortestDecimal(double v);
 /// shortestDecimal(v) appended to `out`, without a temporary string (CSV rows).
 void appendShortestDecimal(std::string& out, double v);
+/// "[x, y, z]" of shortestDecimal components, each + 0.0 so that a negated axis or a
+/// rotated zero prints 0, never -0 (exosim validate's gravity and chart, --print-config).
+std::string vectorText(const Eigen::Vector3d& v);
 
 /// Builds JSON text. Only finite numbers may be written: the caller checks first
 /// (a non-finite number throws std::domain_error — a bug, not an input error).

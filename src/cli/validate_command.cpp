@@ -192,15 +192,10 @@ std::string text(const Summary& s) {
   }
   out += table(rows, "  ");
   out += "total mass: " + shortestDecimal(s.total_mass) + " kg\n";
-  const Eigen::Vector3d g = (cfg.chart.transpose() * m.gravity()).array() + 0.0;  // in the user's world
-  out += "gravity: [" + shortestDecimal(g[0]) + ", " + shortestDecimal(g[1]) + ", " +
-         shortestDecimal(g[2]) + "] m/s^2\n";
+  out += "gravity: " + vectorText(cfg.chart.transpose() * m.gravity()) + " m/s^2\n";  // in the user's world
   if (cfg.chart_given) {
-    auto v = [](const Eigen::Vector3d& a) {
-      return "[" + shortestDecimal(a[0] + 0.0) + ", " + shortestDecimal(a[1] + 0.0) + ", " + shortestDecimal(a[2] + 0.0) +
-             "]";  // + 0.0: no -0
-    };
-    out += "angle chart: pole " + v(cfg.chart.row(2).transpose()) + ", azimuth_zero " + v(cfg.chart.row(0).transpose()) +
+    out += "angle chart: pole " + vectorText(cfg.chart.row(2).transpose()) + ", azimuth_zero " +
+           vectorText(cfg.chart.row(0).transpose()) +
            " (phi, psi measured from them)\n";
   }
   out += "\n";
