@@ -25,6 +25,7 @@
 #include "exit_codes.hpp"
 #include "json.hpp"
 #include "output_file.hpp"
+#include "signals.hpp"
 
 namespace exosim {
 
@@ -66,8 +67,16 @@ std::string requireTool(const char* env, const std::vector<std::string>& names, 
   return {};
 }
 
-/// Runs argv with stdout and stderr into `log`, at most `timeout_s`; its exit status, or -1.
+/// runTool's result when a SIGINT/SIGTERM came (deferred by exportViewer): the tool's process
+/// group was killed and the caller returns 128 + the signal once its temporary directory is gone.
+constexpr int kToolInterrupted = -3;
+
+/// Runs argv with stdout and stderr into `log`, at most `timeout_s`; its exit status, -1 when
+/// it could not be started, -2 on the timeout, kToolInterrupted on a signal.
 int runTool(const std::vector<std::string>& argv, const std::string& log, double timeout_s) {
+  std::vector<char*> args;
+  for (const std::string& a : argv) args.push_back(const_cast<char*>(a.c_str()));
+  args.push_back(nullptr);
   const pid_t pid = fork();
   if (pid < 0) return -1;
   if (pid == 0) {
@@ -79,9 +88,6 @@ int runTool(const std::vector<std::string>& argv, const std::string& log, double
     }
     const int null = open("/dev/null", O_RDONLY);
     if (null >= 0) dup2(null, 0);
-    std::vector<char*> args;
-    for (const std::string& a : argv) args.push_back(const_cast<char*>(a.c_str()));
-    args.push_back(nullptr);
     setpgid(0, 0);  // its own process group: a timeout ends Chromium's helpers too
     execv(args[0], args.data());
     _exit(127);
@@ -92,6 +98,21 @@ int runTool(const std::vector<std::string>& argv, const std::string& log, double
     const pid_t r = waitpid(pid, &status, WNOHANG);
     if (r == pid) return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + (WIFSIGNALED(status) ? WTERMSIG(status) : 0);
     if (r < 0) return -1;
+    if (pendingSignal() != 0) {  // the tool has its own process group: the terminal's ^C did not reach it
+      // SIGTERM first, so that Chromium removes what it made in $TMPDIR; SIGKILL after 3 s.
+      kill(-pid, SIGTERM);
+      const auto asked = std::chrono::steady_clock::now();
+      while (waitpid(pid, &status, WNOHANG) == 0) {
+        if (std::chrono::duration<double>(std::chrono::steady_clock::now() - asked).count() > 3) {
+          kill(-pid, SIGKILL);
+          waitpid(pid, &status, 0);
+          break;
+        }
+        std::this_thread::sleep_for(std::chrono::milliseconds(10));
+      }
+      kill(-pid, SIGKILL);  // its helpers, if any outlived it
+      return kToolInterrupted;
+    }
     if (std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() > timeout_s) {
       kill(-pid, SIGKILL);
       waitpid(pid, &status, 0);
@@ -131,8 +152,14 @@ struct TempDir {
     if (mkdtemp(buf.data())) path = buf.data();
   }
   ~TempDir() {
+    if (path.empty()) return;
     std::error_code ec;
-    if (!path.empty()) fs::remove_all(path, ec);
+    // A Chromium stopped by a signal leaves its singleton directory in $TMPDIR; the profile's
+    // SingletonSocket link names it (…/org.chromium.Chromium.XXXXXX/SingletonSocket).
+    const fs::path socket = fs::read_symlink(fs::path(path) / "profile" / "SingletonSocket", ec);
+    if (!ec && socket.parent_path().filename().string().rfind("org.chromium.Chromium.", 0) == 0)
+      fs::remove_all(socket.parent_path(), ec);
+    fs::remove_all(path, ec);
   }
 };
 
@@ -171,6 +198,7 @@ class Chromium {
     if (geteuid() == 0) argv.insert(argv.begin() + 1, "--no-sandbox");  // Chromium refuses root otherwise
     const std::string log = tmp_.path + "/chromium.log";
     const int rc = runTool(argv, log, 180);
+    if (rc == kToolInterrupted) return false;  // exportViewer says so
     struct stat st {};
     if (rc != 0 || stat(png.c_str(), &st) != 0 || st.st_size == 0) {
       std::cerr << "exosim: headless Chromium (" << exe_ << ") did not draw the frames"
@@ -200,6 +228,14 @@ int exportViewer(const std::string& html, const ViewerData& data, const std::str
     ffmpeg = requireTool("EXOSIM_FFMPEG", {"ffmpeg"}, "ffmpeg to encode the frames", "ffmpeg", output);
     if (ffmpeg.empty()) return kExitIo;
   }
+  // From here a SIGINT/SIGTERM is deferred: the running tool is stopped, the temporary
+  // directory (frames, Chromium's profile) removed, and exosim exits 128 + the signal.
+  DeferSignals defer;
+  const auto interrupted = [] {
+    const int sig = pendingSignal();
+    if (sig != 0) std::cerr << "exosim: interrupted by " << signalName(sig) << '\n';
+    return sig != 0 ? 128 + sig : 0;
+  };
   TempDir tmp;
   if (tmp.path.empty()) {
     std::cerr << "exosim: cannot create a temporary directory: " << std::strerror(errno) << '\n';
@@ -232,12 +268,15 @@ int exportViewer(const std::string& html, const ViewerData& data, const std::str
     std::vector<std::string> frames;
     for (std::size_t k = 0; k < times.size(); ++k) {
       const std::string png = tmp.path + "/frame" + std::to_string(k) + ".png";
-      if (!browser.screenshot(url + frag + "&t=" + num(times[k]), o.width, o.height, png)) return kExitIo;
+      const bool drawn = browser.screenshot(url + frag + "&t=" + num(times[k]), o.width, o.height, png);
+      if (const int rc = interrupted()) return rc;
+      if (!drawn) return kExitIo;
       std::string bytes;
       if (!readBytes(png, &bytes)) return kExitIo;
       frames.push_back(std::move(bytes));
     }
     for (std::size_t k = 0; k < times.size(); ++k) {
+      if (const int rc = interrupted()) return rc;  // the frames written so far are whole
       if (const int rc = writeOutput(frames[k], names[k]); rc != kExitOk) return rc;
       if (!o.quiet) std::cerr << "exosim: t = " << num(times[k]) << " s drawn to '" << names[k] << "'\n";
     }
@@ -270,7 +309,9 @@ int exportViewer(const std::string& html, const ViewerData& data, const std::str
   if (!o.quiet)
     std::cerr << "exosim: drawing " << frames << " frames (t = " << num(ta) << " .. " << num(tb_drawn) << " s, "
               << num(o.fps) << " frames/s) with " << chromium << "\n";
-  if (!browser.screenshot(url + sheet_frag, cols * o.width, rows * o.height, sheet)) return kExitIo;
+  const bool drawn = browser.screenshot(url + sheet_frag, cols * o.width, rows * o.height, sheet);
+  if (const int irc = interrupted()) return irc;
+  if (!drawn) return kExitIo;
   const std::string encoded = tmp.path + "/out." + kind;
   const std::string cut = "untile=" + std::to_string(cols) + "x" + std::to_string(rows) + ",select='lt(n\\," +
                           std::to_string(frames) + ")',setpts=N/(" + num(o.fps) + "*TB)";
@@ -284,6 +325,7 @@ int exportViewer(const std::string& html, const ViewerData& data, const std::str
   }
   const std::string log = tmp.path + "/ffmpeg.log";
   const int rc = runTool(argv, log, 300);
+  if (const int irc = interrupted()) return irc;
   std::string bytes;
   if (rc != 0 || !readBytes(encoded, &bytes) || bytes.empty()) {
     std::cerr << "exosim: ffmpeg (" << ffmpeg << ") did not encode the " << kind

@@ -444,6 +444,44 @@ def export(exosim, config, work):
     if len(imgs) == 2:
         check(imgs[0] != imgs[1], "the frames at two times are the same picture")
     print("png: 2 frames, %.2f s" % secs)
+    interrupted_export(exosim, csv_path, config, work)
+
+
+def interrupted_export(exosim, csv_path, config, work):
+    """A SIGINT while Chromium draws: exit 130 with the message, the browser stopped, the
+    temporary directory (frames, Chromium's profile) removed, the old output intact."""
+    tmp = os.path.join(work, "tmp")
+    shutil.rmtree(tmp, ignore_errors=True)
+    os.makedirs(tmp)
+    gif = os.path.join(work, "kept.gif")
+    with open(gif, "wb") as f:
+        f.write(b"old output")
+    env = dict(os.environ, TMPDIR=tmp)
+    p = subprocess.Popen([exosim, "animate", csv_path, "--config", config, "-o", gif, "--size", "240x180",
+                          "--fps", "5", "--quiet"], env=env, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    deadline = time.monotonic() + 30
+    while time.monotonic() < deadline and p.poll() is None:  # the browser's profile: it is drawing
+        if any(os.path.isdir(os.path.join(tmp, d, "profile")) for d in os.listdir(tmp)):
+            break
+        time.sleep(0.02)
+    time.sleep(0.3)
+    sent = p.poll() is None
+    if sent:
+        p.send_signal(2)
+    try:
+        out, err = p.communicate(timeout=30)
+    except subprocess.TimeoutExpired:
+        p.kill()
+        out, err = p.communicate()
+        check(False, "interrupted export: exosim still running 30 s after SIGINT")
+    if not check(sent, "interrupted export: exosim finished before the SIGINT (exit %d): %s" % (p.returncode, err)):
+        return
+    check(p.returncode == 130, "interrupted export: exit %d, expected 130; stderr: %s" % (p.returncode, err))
+    check("interrupted by SIGINT" in err, "interrupted export: no message; stderr: %s" % err)
+    check(out == "", "interrupted export: stdout %r" % out)
+    check(os.listdir(tmp) == [], "interrupted export: left in TMPDIR: %s" % os.listdir(tmp))
+    check(open(gif, "rb").read() == b"old output", "interrupted export: the old output changed")
+    print("interrupted export: exit 130, TMPDIR empty, old output kept")
 
 
 def main():
