@@ -62,6 +62,13 @@ def run(args, stdin=None, preexec_fn=None, timeout=120):
     return p.returncode, p.stdout.decode("utf-8", "replace"), p.stderr.decode("utf-8", "replace"), p.stderr
 
 
+def child_cpu():
+    """CPU seconds (user + system) of the children waited for so far: the bounds below are
+    on CPU time, which a loaded machine (CI's -j2, other builds) does not stretch."""
+    r = resource.getrusage(resource.RUSAGE_CHILDREN)
+    return r.ru_utime + r.ru_stime
+
+
 def expect(rc, want, err, *needles):
     if rc != want:
         fail("exit %d, expected %d; stderr: %r" % (rc, want, err[-600:]))
@@ -259,34 +266,45 @@ elif CASE == "large":
     for n, budget, cap in ((1000, 5.0, None), (10000, 30.0, 1 << 30)):
         cfg = write("c%d.yaml" % n, chain(n))
         for sub in ("validate", "eval"):
-            t0 = time.monotonic()
+            t0, c0 = time.monotonic(), child_cpu()
             rc, out, err, _ = run([sub, cfg, "--format", "json"] if sub == "validate" else [sub, cfg],
                                   preexec_fn=cap_memory(cap) if cap and not SANITIZED else None)
-            wall = time.monotonic() - t0
+            wall, cpu = time.monotonic() - t0, child_cpu() - c0
             expect(rc, 0, err)
-            print("check_robust large: %s of %d links: %.2f s" % (sub, n, wall))
-            if wall > budget:
-                fail("%s of %d links took %.1f s (> %.0f s)" % (sub, n, wall, budget))
+            print("check_robust large: %s of %d links: %.2f s CPU (%.2f s wall)" % (sub, n, cpu, wall))
+            if cpu > budget:
+                fail("%s of %d links took %.1f s of CPU (> %.0f s)" % (sub, n, cpu, budget))
     # exosim run's start at 1000 links (loading, checks, the solver's setup, the output
     # estimate; issue #11 saw 86 s before the first step): stopped by --max-output 1 just
     # before its first step (<= 1 s target, asserted <= 10 s). Only with exodyn::sim.
     if run(["run", "--help"])[0] == 0:
-        t0 = time.monotonic()
+        t0, c0 = time.monotonic(), child_cpu()
         rc, out, err, _ = run(["run", os.path.join(WORK, "c1000.yaml"), "-o", os.path.join(WORK, "r.csv"),
                                "--max-output", "1"])
-        wall = time.monotonic() - t0
+        wall, cpu = time.monotonic() - t0, child_cpu() - c0
         expect(rc, 5, err, "more than --max-output")
-        print("check_robust large: run of 1000 links up to its first step: %.2f s" % wall)
-        if wall > 10:
-            fail("run of 1000 links took %.1f s to its first step (> 10 s)" % wall)
+        print("check_robust large: run of 1000 links up to its first step: %.2f s CPU (%.2f s wall)" % (cpu, wall))
+        if cpu > 10:
+            fail("run of 1000 links took %.1f s of CPU to its first step (> 10 s)" % cpu)
 
 elif CASE == "sigint_loading":
     cfg = write("c.yaml", chain(6000))
+    # The signals fall between exosim's start (its handlers are installed first thing) and the
+    # end of the loading, as timed here and now: a loaded machine stretches both.
+    t0 = time.monotonic()
+    run(["--version"])
+    t_start = time.monotonic() - t0
+    t0 = time.monotonic()
+    expect(run(["validate", cfg])[0], 0, "")
+    t_full = time.monotonic() - t0
+    lo, hi = 1.5 * t_start, max(1.5 * t_start, t_start + 0.8 * (t_full - t_start))
+    print("check_robust sigint_loading: start %.3f s, validate %.3f s: signals at %.3f .. %.3f s" %
+          (t_start, t_full, lo, hi))
     rng = random.Random(5)
     stopped = 0
     for k in range(12):
         p = subprocess.Popen([EXOSIM, "validate", cfg], stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
-        time.sleep(rng.uniform(0.0, 0.4))
+        time.sleep(rng.uniform(lo, hi))
         p.send_signal(signal.SIGINT)
         err = p.communicate(timeout=60)[1].decode()
         if p.returncode == 0:
@@ -297,7 +315,7 @@ elif CASE == "sigint_loading":
         if p.returncode != 130 or err != "exosim: interrupted by SIGINT\n":
             fail("try %d: exit %d, stderr %r" % (k, p.returncode, err[-300:]))
     p = subprocess.Popen([EXOSIM, "eval", cfg], stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
-    time.sleep(0.05)
+    time.sleep(lo)
     p.send_signal(signal.SIGTERM)
     err = p.communicate(timeout=60)[1].decode()
     if p.returncode != 143 or "interrupted by SIGTERM" not in err:
