@@ -326,6 +326,21 @@ void regressorFromSums(const ModelTpl<Scalar, N>& model, const DataTpl<Scalar, N
   }
 }
 
+/// One column of ∂Q/∂p, parameter `p` of link k: Y ∂π_k/∂p (D6) from dd.regressor into col
+/// (3n): parameterColumnsFromRegressor's column alone (the sensitivities of a run take only
+/// the columns they need, sim/sensitivity.hpp).
+template <typename Scalar, int N, typename Column>
+void parameterColumnFromRegressor(const ModelTpl<Scalar, N>& model, const DerivativeDataTpl<Scalar, N>& dd, int k,
+                                  rules::LinkParameter p, Column&& col) {
+  const auto& L = model.link(k);
+  const rules::InertialParameterJacobian<Scalar> Jp =
+      rules::inertialParameterJacobian(L.mass, L.com_ratio, L.rest_length, L.stiffness);
+  col.setZero();
+  for (int t = 0; t < rules::kInertialParameters; ++t)
+    if (Jp.d[p][t] != Scalar(0))
+      col += Jp.d[p][t] * dd.regressor.col(inertialParameterIndex(model, k, static_cast<rules::InertialParameter>(t)));
+}
+
 /// dd.dtau_dp = Y ∂π/∂p (D6), link by link.
 template <typename Scalar, int N>
 void parameterColumnsFromRegressor(const ModelTpl<Scalar, N>& model, DerivativeDataTpl<Scalar, N>& dd) {

@@ -30,13 +30,15 @@ struct Setup {
   Eigen::VectorXd q0, qd0;
 };
 
-Setup makeSetup() {
+/// variant 1: link 2 elastic instead of prescribed (no imposed length: the plain
+/// right-hand side's factor is forwardDynamicsRecursive's).
+Setup makeSetup(int variant = 0) {
   Setup s;
   s.model = exotest::makeModel(exotest::chainParents(3), 5);
   s.inputs.resize(3);
   s.inputs[0].torque_phi = Torque::open(Signal::sine(0.2, 1.5, 3.0, 0.4));
   s.inputs[0].axial_force = Signal::sine(0.0, 20.0, 7.0, 0.1);
-  s.inputs[1].length_mode = exodyn::LengthMode::Prescribed;
+  s.inputs[1].length_mode = variant == 1 ? exodyn::LengthMode::Elastic : exodyn::LengthMode::Prescribed;
   s.inputs[1].delta_length = Signal::sine(0.0, 0.01, 4.0, -0.6);
   s.inputs[1].torque_phi = Torque::pd(Signal::sine(0.5, 0.3, 2.0, 0.0), 30.0, 2.0);
   s.inputs[1].torque_psi = Torque::pd(Signal::constant(-0.3), 20.0, 1.5);
@@ -50,7 +52,15 @@ Setup makeSetup() {
   return s;
 }
 
-std::vector<Par> parameters(const exodyn::Model& m) {
+std::vector<Par> parameters(const exodyn::Model& m, int variant = 0) {
+  if (variant == 1)
+    return {Par::linkParameter(0, kStiffness, "k1"),
+            Par::linkParameter(2, kMass, "m3"),
+            Par::linkParameter(1, kDamping, "c2"),
+            Par::linkParameter(1, kInertia, "I2"),
+            Par::signal(0, Par::Input::TorquePhi, Par::Field::Phase, "Mphi_phase"),
+            Par::signal(1, Par::Input::TorquePhi, Par::Field::Kd, "kd"),
+            Par::initial(m.idxLength(1), true, "dl2_0")};
   return {Par::linkParameter(0, kStiffness, "k1"),
           Par::linkParameter(2, kMass, "m3"),
           Par::linkParameter(1, kRestLength, "l0_2"),
@@ -64,8 +74,8 @@ std::vector<Par> parameters(const exodyn::Model& m) {
 }
 
 /// The setup with parameter p moved by h (independently of sensitivity.hpp).
-Setup perturbed(const Par& p, double h) {
-  Setup s = makeSetup();
+Setup perturbed(const Par& p, double h, int variant = 0) {
+  Setup s = makeSetup(variant);
   if (p.kind == Par::Kind::Link) {
     exodyn::Link L = s.model.link(p.link);
     double* v[] = {&L.mass, &L.inertia, &L.com_ratio, &L.rest_length, &L.stiffness, &L.damping};
@@ -103,10 +113,20 @@ exodyn::sim::SimulationOptions tight(double t_end) {
 }  // namespace
 
 TEST_CASE("sensitivity right-hand side against finite differences of the right-hand side", "[sim][sensitivity]") {
-  const Setup base = makeSetup();
+  // Variants: a prescribed length (the constrained O(n) factor), none (the plain O(n)
+  // factor), the dense path of the system; each with both evaluations of the sensitivity
+  // right-hand side (Sensitivity::Evaluation).
+  const int variant = GENERATE(0, 1, 2);
+  const auto evaluation = GENERATE(exodyn::sim::Sensitivity::Evaluation::Directional,
+                                   exodyn::sim::Sensitivity::Evaluation::Dense);
+  const int setup = variant == 1 ? 1 : 0;
+  const Setup base = makeSetup(setup);
   exodyn::sim::Simulator sim(base.model, base.inputs, tight(1.0));
-  const std::vector<Par> params = parameters(sim.system().model());
+  if (variant == 2) sim.system().useDense(true);
+  const std::vector<Par> params = parameters(sim.system().model(), setup);
   exodyn::sim::Sensitivity sens(sim, params);
+  sens.setEvaluation(evaluation);
+  INFO("variant " << variant << ", evaluation " << static_cast<int>(evaluation));
   auto& sys = sim.system();
   const int ns = sys.nstate(), np = static_cast<int>(params.size());
   std::mt19937 gen(3);
@@ -134,8 +154,8 @@ TEST_CASE("sensitivity right-hand side against finite differences of the right-h
         yp[static_cast<std::size_t>(k)] += h * s[k];
         ym[static_cast<std::size_t>(k)] -= h * s[k];
       }
-      const Setup sp = perturbed(p, p.kind == Par::Kind::Initial ? 0.0 : h),
-                  sm = perturbed(p, p.kind == Par::Kind::Initial ? 0.0 : -h);
+      const Setup sp = perturbed(p, p.kind == Par::Kind::Initial ? 0.0 : h, setup),
+                  sm = perturbed(p, p.kind == Par::Kind::Initial ? 0.0 : -h, setup);
       exodyn::sim::SimulationSystem a(sp.model, sp.inputs), b(sm.model, sm.inputs);
       REQUIRE(a.rhs(t, yp.data(), fp.data()));
       REQUIRE(b.rhs(t, ym.data(), fm.data()));
@@ -218,6 +238,48 @@ TEST_CASE("sensitivities of a run against finite differences of two runs", "[sim
       }
     }
   }
+}
+
+TEST_CASE("the directional and the dense evaluation give the same run", "[sim][sensitivity]") {
+  // The work metrics' derivatives at the quadrature nodes take δF_p of the prescribed length
+  // from the directional solve's residual (Evaluation::Directional) or from the full
+  // matrices (Dense): the two runs must agree to the integration's noise, with the
+  // sensitivities in the error test and out of it.
+  const bool error_control = GENERATE(true, false);
+  const Setup base = makeSetup();
+  struct Out {
+    Eigen::MatrixXd dq;
+    Eigen::VectorXd dw;
+    Eigen::MatrixXd dpos, dneg;
+  };
+  auto runWith = [&](exodyn::sim::Sensitivity::Evaluation e) {
+    exodyn::sim::Simulator sim(base.model, base.inputs, tight(0.6));
+    exodyn::sim::Sensitivity sens(sim, parameters(sim.system().model()), error_control);
+    sens.setEvaluation(e);
+    sim.setHooks(&sens);
+    Out o;
+    const auto res = sim.run(base.q0, base.qd0, [&](const exodyn::sim::SimulationSample&) {
+      o.dq = sens.dq();
+      return true;
+    });
+    REQUIRE(res.status == exodyn::sim::SimulationStatus::Completed);
+    o.dw = sens.dWorkIn();
+    o.dpos = sens.dPositiveWork();
+    o.dneg = sens.dNegativeWork();
+    return o;
+  };
+  const Out a = runWith(exodyn::sim::Sensitivity::Evaluation::Directional);
+  const Out b = runWith(exodyn::sim::Sensitivity::Evaluation::Dense);
+  INFO("error control " << error_control);
+  CHECK((a.dq - b.dq).norm() <= 1e-7 * std::max(1.0, b.dq.norm()));
+  CHECK((a.dw - b.dw).norm() <= 1e-7 * std::max(1.0, b.dw.norm()));
+  CHECK((a.dpos + a.dneg - b.dpos - b.dneg).norm() <= 1e-7 * std::max(1.0, (b.dpos + b.dneg).norm()));
+  // W⁺ and W⁻ apart: with the sensitivities in the error test the two runs' steps differ by
+  // rounding, hence their quadrature nodes, and the node-by-node split of max(P, 0) is first
+  // order on a step where P changes sign (§8.2): 1e-3 there; the same steps without it.
+  const double split = error_control ? 1e-3 : 1e-7;
+  CHECK((a.dpos - b.dpos).norm() <= split * std::max(1.0, b.dpos.norm()));
+  CHECK((a.dneg - b.dneg).norm() <= split * std::max(1.0, b.dneg.norm()));
 }
 
 TEST_CASE("sensitivities refuse what they cannot carry", "[sim][sensitivity]") {

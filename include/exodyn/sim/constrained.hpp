@@ -71,6 +71,24 @@ class ConstrainedDynamics {
     return true;
   }
 
+  /// With the factor of the last forward() (same q, the frames in data): x with M x = b on
+  /// the free rows and x_p = xdd[l_p] on the imposed rows, the residuals of the imposed rows
+  /// (M x − b)_{l_p} into force[i] — forward()'s solve without the bias: z_i = J_i⁻ᵀ b_i (J4),
+  /// c_i = ẍ_p (uᵀ J_i x_i = x_{l_i}), x_i = J_i⁻¹ v_i (J3). Overwrites data.fd_rhs, fd_sol.
+  template <typename ForceOut>
+  void solveFactored(const Model& model, Data& data, const Eigen::VectorXd& b, const Eigen::VectorXd& xdd,
+                     Eigen::VectorXd& x, ForceOut& force) {
+    const int n = model.nlinks();
+    for (int i = 0; i < n; ++i) {
+      data.fd_rhs.col(i) = rodJacobianInverseTransposeTimes(model, data, i, b);
+      if (imposed_[static_cast<std::size_t>(i)]) c_[i] = xdd[model.idxLength(i)];
+    }
+    solve(model, data, force);
+    for (int i = 0; i < n; ++i) rodJacobianInverseTimes(model, data, i, data.fd_sol.col(i), x);
+    for (int i = 0; i < n; ++i)
+      if (imposed_[static_cast<std::size_t>(i)]) x[model.idxLength(i)] = xdd[model.idxLength(i)];
+  }
+
  private:
   /// Leaves to root: free links' pivots inverted (rule O2), imposed links' reduced as above.
   bool factor(const Model& model, Data& data) {

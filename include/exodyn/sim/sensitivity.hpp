@@ -164,8 +164,34 @@ class Sensitivity : public RunHooks {
     dpos_.setZero(static_cast<Eigen::Index>(sys_.actuators().size()), np);
     dneg_.setZero(static_cast<Eigen::Index>(sys_.actuators().size()), np);
     scratch_.resize(static_cast<std::size_t>(sys_.nstate()));
+    // The directional evaluation (§8.3): per-(t, y) partials, per-direction work vectors.
+    key_y_.assign(static_cast<std::size_t>(sys_.nstate()), 0.0);
+    dir_acc_.setZero(3, n);
+    dir_b_.setZero(nq);
+    dir_x_.setZero(nq);
+    dir_xdd_.setZero(nq);
+    dir_tau_.setZero(nq);
+    dforce_.setZero(static_cast<Eigen::Index>(sys_.prescribedLinks().size()), np);
+    dir_force_.setZero(static_cast<Eigen::Index>(sys_.prescribedLinks().size()));
   }
   ~Sensitivity() override { release(); }
+
+  /// How the sensitivity right-hand side is evaluated (docs/simulation.md §8.3).
+  enum class Evaluation {
+    /// Directional derivatives: the link partials of the inverse dynamics (D1–D5) once per
+    /// (t, y), applied to each direction in O(n), then one solve per direction with the
+    /// factor of M_ff the plain right-hand side left at the same (t, y). The default.
+    Directional,
+    /// The full matrices ∂ID/∂q, ∂ID/∂q̇, M, all 6n parameter columns and a dense Cholesky
+    /// of M_ff at every call (the first implementation; kept as a reference for the tests).
+    Dense,
+  };
+  /// CVODES' sensitivity corrector (CV_STAGGERED, the default, or CV_SIMULTANEOUS).
+  enum class Corrector { Staggered, Simultaneous };
+  void setEvaluation(Evaluation e) { evaluation_ = e; key_valid_ = false; }
+  Evaluation evaluation() const { return evaluation_; }
+  void setCorrector(Corrector c) { corrector_ = c; }
+  Corrector corrector() const { return corrector_; }
   Sensitivity(const Sensitivity&) = delete;
   Sensitivity& operator=(const Sensitivity&) = delete;
 
@@ -209,13 +235,15 @@ class Sensitivity : public RunHooks {
       const double v = std::abs(value(params_[static_cast<std::size_t>(j)]));
       if (v > 0 && std::isfinite(v)) pbar_[static_cast<std::size_t>(j)] = v;
     }
-    int flag = CVodeSensInit(mem_, np, CV_STAGGERED, &Sensitivity::sensRhs, yS_);
+    int flag = CVodeSensInit(mem_, np, corrector_ == Corrector::Simultaneous ? CV_SIMULTANEOUS : CV_STAGGERED,
+                             &Sensitivity::sensRhs, yS_);
     if (flag == 0) flag = CVodeSetSensParams(mem_, nullptr, pbar_.data(), nullptr);
     if (flag == 0) flag = CVodeSensEEtolerances(mem_);
     if (flag == 0) flag = CVodeSetSensErrCon(mem_, error_control_ ? SUNTRUE : SUNFALSE);
     if (flag != 0) return "CVODES sensitivity setup failed: " + integ.flagName(flag);
     t0_ = sim_.options().t_start;
     have_stepped_ = false;
+    key_valid_ = false;
     return "";
   }
 
@@ -225,7 +253,8 @@ class Sensitivity : public RunHooks {
     if (!sensAt(t)) return;
     // powersAt left (q, q̇) (and q̈ with prescribed lengths) at (t, y) in the system.
     // A prescribed length's force F_p needs δq̈ (powersAt evaluated q̈ for it).
-    if (sys_.powersNeedRhs() && !directions(t)) return;
+    if (sys_.powersNeedRhs() && !(evaluation_ == Evaluation::Directional ? directionsAtSystemState(t) : directions(t)))
+      return;
     sys_.actuatorOutputs();
     const Vector& P = sys_.actuatorPowers();
     for (Eigen::Index a = 0; a < na; ++a) {
@@ -430,6 +459,97 @@ class Sensitivity : public RunHooks {
     return true;
   }
 
+  // ---- Directional evaluation (Evaluation::Directional, docs/simulation.md §8.3) ----------
+  // The same equation as directions(), M_ff δq̈_f = [δQ_in − ∂ID/∂q δq − ∂ID/∂q̇ δq̇ −
+  // ∂ID/∂p δp]_f − M_fp δq̈_p, evaluated without the full matrices: the per-link partials of
+  // derivatives.hpp (detail::linkPartials, D1–D5) and the parameter columns (D6) depend on
+  // (t, y) only and are kept for all calls at the same (t, y) (CVODES' sensitivity Newton
+  // iterations); per direction, ∂ID/∂x δx = J_iᵀ Σ_j μ_ij (∂a_j/∂q_j δq_j + ∂a_j/∂q̇_j δq̇_j)
+  // + (own terms)_i δx_i in O(n) (the block formula of computeInverseDynamicsDerivatives
+  // applied to a vector, N1 for the μ-sum), then SimulationSystem::solveFactored with the
+  // plain right-hand side's factor, which also gives δF_p of each prescribed length.
+
+  /// The partials at the system's current state (t, q, q̇, q̈ as its last rhs() left them),
+  /// unless they are already those of that state.
+  void partialsAtSystemState(double t) {
+    const int nf = sys_.nfree();
+    bool same = key_valid_ && key_t_ == t;
+    for (int k = 0; k < nf && same; ++k) {
+      const int r = sys_.freeCoordinates()[static_cast<std::size_t>(k)];
+      same = key_y_[static_cast<std::size_t>(k)] == sys_.q()[r] && key_y_[static_cast<std::size_t>(nf + k)] == sys_.qd()[r];
+    }
+    if (same) return;
+    const Model& m = sys_.model();
+    sys_.packState(sys_.q(), sys_.qd(), key_y_.data());
+    key_t_ = t;
+    key_valid_ = true;
+    // Frames, rod accelerations a_j, their μ-sums F and prefix sums at q̈ (N1, N2): those
+    // the plain right-hand side left in the system's data (its O(n) path), else by
+    // inverseDynamics into data_.
+    Data* d = &data_;
+    if (sys_.rodAccelerationsInData()) {
+      d = &sys_.data();
+      d->rod_acceleration = d->fd_sol;
+      exodyn::detail::muWeightedSum(m, *d, d->rod_acceleration);
+    } else {
+      inverseDynamics(m, data_, sys_.q(), sys_.qd(), sys_.qdd());
+    }
+    exodyn::detail::linkPartials(m, *d, dd_, sys_.qd(), sys_.qdd());  // D1–D5
+    if (uses_link_params_) exodyn::detail::regressorFromSums(m, *d, dd_, sys_.qd(), sys_.qdd());  // D6
+    for (int j = 0; j < nparams(); ++j) {  // ∂ID/∂p: only the columns asked for (D6)
+      const SensitivityParameter& p = params_[static_cast<std::size_t>(j)];
+      if (p.kind == Par::Kind::Link)
+        exodyn::detail::parameterColumnFromRegressor(m, dd_, p.link, p.parameter,
+                                                     dd_.dtau_dp.col(parameterIndex(m, p.link, p.parameter)));
+    }
+  }
+
+  /// dir_tau_ = ∂ID/∂q δq + ∂ID/∂q̇ δq̇ + ∂ID/∂p δp of direction j at fixed q̈ (the partials
+  /// loaded): D1–D5 applied to the vector, O(n).
+  void inverseDynamicsDirection(int j) {
+    const Model& m = sys_.model();
+    const int n = m.nlinks();
+    for (int k = 0; k < n; ++k) {
+      const Eigen::Vector3d x(dq_(m.idxPhi(k), j), dq_(m.idxPsi(k), j), dq_(m.idxLength(k), j));
+      const Eigen::Vector3d v(dqd_(m.idxPhi(k), j), dqd_(m.idxPsi(k), j), dqd_(m.idxLength(k), j));
+      dir_acc_.col(k) = dd_.acc_dq.block<3, 3>(0, 3 * k) * x + dd_.acc_dv.block<3, 3>(0, 3 * k) * v;
+    }
+    exodyn::detail::muWeightedSum(m, data_, dir_acc_);  // Σ_j μ_ij δa_j (N1) into data_.mu_sum
+    for (int k = 0; k < n; ++k) {
+      const Eigen::Vector3d x(dq_(m.idxPhi(k), j), dq_(m.idxPsi(k), j), dq_(m.idxLength(k), j));
+      const Eigen::Vector3d v(dqd_(m.idxPhi(k), j), dqd_(m.idxPsi(k), j), dqd_(m.idxLength(k), j));
+      const Eigen::Vector3d own = dd_.own_dq.block<3, 3>(0, 3 * k) * x + dd_.own_dv.block<3, 3>(0, 3 * k) * v +
+                                  dd_.jacobian.block<3, 3>(0, 3 * k).transpose() * data_.mu_sum.col(k);  // J2
+      dir_tau_[m.idxPhi(k)] = own[0];
+      dir_tau_[m.idxPsi(k)] = own[1];
+      dir_tau_[m.idxLength(k)] = own[2];
+    }
+    const SensitivityParameter& p = params_[static_cast<std::size_t>(j)];
+    if (p.kind == Par::Kind::Link && !(sys_.prescribed(p.link) && (p.parameter == rules::kStiffness ||
+                                                                   p.parameter == rules::kDamping)))
+      dir_tau_ += dd_.dtau_dp.col(parameterIndex(m, p.link, p.parameter));
+  }
+
+  /// directions() by the directional evaluation at the system's current state, which must
+  /// be that of a successful rhs() (evaluatedAt): δq̈ into dqdd_, δF_p into dforce_.
+  bool directionsAtSystemState(double t) {
+    const Model& m = sys_.model();
+    partialsAtSystemState(t);
+    for (int j = 0; j < nparams(); ++j) {
+      inverseDynamicsDirection(j);
+      for (int i = 0; i < m.nlinks(); ++i)
+        for (int c = 0; c < 3; ++c) {
+          const int row = c == 0 ? m.idxPhi(i) : c == 1 ? m.idxPsi(i) : m.idxLength(i);
+          dir_b_[row] = inputDerivative(j, i, c, t) - dir_tau_[row];
+        }
+      dir_xdd_ = dqdd_.col(j);  // the imposed rows: the signal's δl̈_p
+      sys_.solveFactored(dir_b_, dir_xdd_, dir_x_, dir_force_);
+      for (int r : sys_.freeCoordinates()) dqdd_(r, j) = dir_x_[r];
+      dforce_.col(j) = dir_force_;
+    }
+    return true;
+  }
+
   /// ∂P_a/∂p_j of actuator a at the system's state, dq_ … loaded (and dqdd_ for a prescribed
   /// length's force): P = f q̇_c, f the input or, for an imposed length, F_p = ID_p − Q_p.
   double powerDerivative(const Actuator& act, Eigen::Index a, int j, double t) const {
@@ -437,7 +557,10 @@ class Sensitivity : public RunHooks {
     const int c = act.coordinate;
     const double f = sys_.actuatorForces()[a], v = sys_.qd()[c];
     double df = 0.0;
-    if (act.kind == Actuator::Kind::PrescribedLength) {
+    if (act.kind == Actuator::Kind::PrescribedLength && evaluation_ == Evaluation::Directional) {
+      for (std::size_t k = 0; k < sys_.prescribedLinks().size(); ++k)
+        if (sys_.prescribedLinks()[k] == act.link) df = dforce_(static_cast<Eigen::Index>(k), j);
+    } else if (act.kind == Actuator::Kind::PrescribedLength) {
       df = dd_.dtau_dq.row(c).dot(dq_.col(j)) + dd_.dtau_dv.row(c).dot(dqd_.col(j)) +
            data_.M.row(c).dot(dqdd_.col(j)) + idParameter(c, j);
     } else {
@@ -451,9 +574,17 @@ class Sensitivity : public RunHooks {
   /// ṡ_j into out_ptr_[j] for the directions s_ptr_[j] at (t, y): 0, or 1 (recoverable:
   /// M_ff not positive definite), or -1 (a non-finite value), as CVODES takes them.
   int evaluate(double t, const double* y) {
-    if (!sys_.rhs(t, y, scratch_.data())) return 1;
-    loadDirections(t);
-    if (!directions(t)) return 1;
+    if (evaluation_ == Evaluation::Directional) {
+      // CVODES calls f at (t, y) just before (staggered: at the converged state): its
+      // frames and factor serve, unless something evaluated the system elsewhere since.
+      if (!sys_.evaluatedAt(t, y) && !sys_.rhs(t, y, scratch_.data())) return 1;
+      loadDirections(t);
+      if (!directionsAtSystemState(t)) return 1;
+    } else {
+      if (!sys_.rhs(t, y, scratch_.data())) return 1;
+      loadDirections(t);
+      if (!directions(t)) return 1;
+    }
     const int nf = sys_.nfree();
     for (int j = 0; j < nparams(); ++j) {
       double* sd = out_ptr_[static_cast<std::size_t>(j)];
@@ -497,6 +628,16 @@ class Sensitivity : public RunHooks {
   Eigen::LLT<Matrix> llt_;
   Vector dwork_;
   Matrix dpos_, dneg_;
+  // Directional evaluation: the (t, y) of the partials in dd_, work vectors, δF_p per
+  // prescribed link (rows) and direction.
+  Evaluation evaluation_ = Evaluation::Directional;
+  Corrector corrector_ = Corrector::Staggered;
+  bool key_valid_ = false;
+  double key_t_ = 0.0;
+  std::vector<double> key_y_;
+  Eigen::Matrix3Xd dir_acc_;
+  Vector dir_b_, dir_x_, dir_xdd_, dir_tau_, dir_force_;
+  Matrix dforce_;
 };
 
 }  // namespace sim

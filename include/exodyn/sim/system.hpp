@@ -153,6 +153,7 @@ class SimulationSystem {
 
   /// Full q, q̇ and the prescribed q̈ at time t from the state (into q(), qd(), qdd()).
   void expand(double t, const double* y) {
+    evaluated_ = false;
     const int nf = nfree();
     for (int k = 0; k < nf; ++k) {
       q_[free_[static_cast<std::size_t>(k)]] = y[k];
@@ -175,8 +176,12 @@ class SimulationSystem {
   bool rhs(double t, const double* y, double* ydot) {
     expand(t, y);
     generalizedForces(t);
-    const bool ok = dense_ ? rhsDense() : (rhsRecursive() || rhsDense());
+    last_dense_ = dense_ || !rhsRecursive();
+    const bool ok = !last_dense_ || rhsDense();
     if (!ok) return false;
+    evaluated_ = true;
+    rod_accelerations_ = !last_dense_;
+    last_t_ = t;
     const int nf = nfree();
     for (int k = 0; k < nf; ++k) {
       const int r = free_[static_cast<std::size_t>(k)];
@@ -184,6 +189,59 @@ class SimulationSystem {
       ydot[nf + k] = qdd_[r];
     }
     return true;
+  }
+
+  /// Whether the last evaluation of the system was a successful rhs() at exactly (t, y), so
+  /// that its frames and its factor of M_ff are those of (t, y) (solveFactored may use
+  /// them). Any later expand() (the margins, powersAt without prescribed lengths) clears it.
+  bool evaluatedAt(double t, const double* y) const {
+    if (!evaluated_ || t != last_t_) return false;
+    const int nf = nfree();
+    for (int k = 0; k < nf; ++k)
+      if (y[k] != q_[free_[static_cast<std::size_t>(k)]] || y[nf + k] != qd_[free_[static_cast<std::size_t>(k)]])
+        return false;
+    return true;
+  }
+
+  /// Whether data() holds, from the last successful rhs() on the O(n) path, the frames, α
+  /// and the rod accelerations a_i = J_i q̈_i + α_i in data().fd_sol (until solveFactored
+  /// or another evaluation overwrites them).
+  bool rodAccelerationsInData() const { return evaluated_ && !last_dense_ && rod_accelerations_; }
+
+  /// With the factor of the last successful rhs() (evaluatedAt its state): x with
+  /// M_ff x_f = b_f − M_fp x_p on the free rows and x_p = xdd_imposed on the imposed rows (b,
+  /// x and xdd_imposed full 3n vectors; x_p read from xdd_imposed's imposed rows), and the
+  /// residual of each imposed row, force[a] = (M x − b)_{l_p} for prescribedLinks()[a] — the
+  /// linear solve of the right-hand side (§3.1) with its bias removed, O(n) on the recursive
+  /// path, by the dense Cholesky when the last rhs() took the dense one. For the forward
+  /// sensitivities (sensitivity.hpp): one such solve per direction. Allocation-free;
+  /// overwrites data().fd_rhs and data().fd_sol.
+  void solveFactored(const Vector& b, const Vector& xdd_imposed, Vector& x, Vector& force) {
+    rod_accelerations_ = false;
+    if (last_dense_) {
+      const int nf = nfree();
+      for (int a = 0; a < nf; ++a) {
+        const int ra = free_[static_cast<std::size_t>(a)];
+        double r = b[ra];
+        for (int i : prescribed_) r -= data_.M(ra, model_.idxLength(i)) * xdd_imposed[model_.idxLength(i)];
+        rhs_f_[a] = r;
+      }
+      llt_.solveInPlace(rhs_f_);
+      for (int i : prescribed_) x[model_.idxLength(i)] = xdd_imposed[model_.idxLength(i)];
+      for (int k = 0; k < nf; ++k) x[free_[static_cast<std::size_t>(k)]] = rhs_f_[k];
+      for (std::size_t a = 0; a < prescribed_.size(); ++a) {
+        const int r = model_.idxLength(prescribed_[a]);
+        force[static_cast<Eigen::Index>(a)] = data_.M.row(r).dot(x) - b[r];
+      }
+      return;
+    }
+    if (prescribed_.empty()) {
+      solveMass(model_, data_, b, x);  // O3 with forwardDynamicsRecursive's factor
+      return;
+    }
+    constrained_.solveFactored(model_, data_, b, xdd_imposed, x, link_force_);
+    for (std::size_t a = 0; a < prescribed_.size(); ++a)
+      force[static_cast<Eigen::Index>(a)] = link_force_[prescribed_[a]];
   }
 
   /// Use the dense Cholesky of M_ff instead of the O(n) path (for tests and comparisons).
@@ -388,6 +446,9 @@ class SimulationSystem {
   bool has_prescribed_ = false;  ///< a prescribed (not rigid) length: its power needs F_p
   bool dense_ = false;
   bool has_work_ = false;
+  // The evaluation stamp of evaluatedAt and the path of the last rhs (solveFactored).
+  bool evaluated_ = false, last_dense_ = false, rod_accelerations_ = false;
+  double last_t_ = 0.0;
   // Joints, joint motors and external forces (docs/model.md §12).
   bool joints_given_ = false;
   Joints joints_;
