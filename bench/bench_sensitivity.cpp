@@ -4,10 +4,13 @@
 //   sens/<scenario>/p0     the run alone (Simulator, BDF, rtol 1e-8, outputs every 10 ms)
 //   sens/<scenario>/p2     with 2 sensitivity parameters (a link's stiffness, a sine's amplitude)
 //   sens/<scenario>/p4     with 4 (and a mass, an initial angle)
-//   sens/<scenario>/p2_no_error_control  p2 with the sensitivities outside CVODES' error test
-//   sens/<scenario>/p2_dense             p2 with Sensitivity::Evaluation::Dense (the full
-//                                        matrices at every call, the first implementation)
-//   sens/<scenario>/p2_simultaneous      p2 with CVODES' simultaneous corrector
+//                          (the defaults: directional evaluation, staggered corrector, the
+//                          sensitivities outside CVODES' error test)
+//   sens/<scenario>/p2_error_control       p2 with the sensitivities in the error test
+//   sens/<scenario>/p2_dense               p2 with Sensitivity::Evaluation::Dense (the full
+//                                          matrices at every call, the first implementation)
+//   sens/<scenario>/p2_dense_error_control both: the first implementation as it was
+//   sens/<scenario>/p2_simultaneous        p2 with CVODES' simultaneous corrector
 //   sensrhs/<scenario>/p2  one sensitivity right-hand side for 2 directions (what CVODES
 //                          calls per sensitivity evaluation) at a new (t, y), beside rhs
 //                          (one plain RHS); p2_dense the same by the dense evaluation;
@@ -86,7 +89,7 @@ using Evaluation = exodyn::sim::Sensitivity::Evaluation;
 using Corrector = exodyn::sim::Sensitivity::Corrector;
 
 struct Variant {
-  bool error_control = true;
+  bool error_control = false;
   Evaluation evaluation = Evaluation::Directional;
   Corrector corrector = Corrector::Staggered;
 };
@@ -257,14 +260,17 @@ int main(int argc, char** argv) {
     benchmark::RegisterBenchmark(("sens/leg3/p" + std::to_string(np)).c_str(),
                                  [np](benchmark::State& st) { runWith(st, leg, np); })
         ->Unit(benchmark::kMillisecond);
-  benchmark::RegisterBenchmark("sens/leg3/p2_no_error_control",
-                               [](benchmark::State& st) { runWith(st, leg, 2, Variant{false}); })
+  benchmark::RegisterBenchmark("sens/leg3/p2_error_control",
+                               [](benchmark::State& st) { runWith(st, leg, 2, Variant{true}); })
       ->Unit(benchmark::kMillisecond);
   benchmark::RegisterBenchmark("sens/leg3/p2_dense",
+                               [](benchmark::State& st) { runWith(st, leg, 2, Variant{false, Evaluation::Dense}); })
+      ->Unit(benchmark::kMillisecond);
+  benchmark::RegisterBenchmark("sens/leg3/p2_dense_error_control",
                                [](benchmark::State& st) { runWith(st, leg, 2, Variant{true, Evaluation::Dense}); })
       ->Unit(benchmark::kMillisecond);
   benchmark::RegisterBenchmark("sens/leg3/p2_simultaneous", [](benchmark::State& st) {
-    runWith(st, leg, 2, Variant{true, Evaluation::Directional, Corrector::Simultaneous});
+    runWith(st, leg, 2, Variant{false, Evaluation::Directional, Corrector::Simultaneous});
   })->Unit(benchmark::kMillisecond);
   benchmark::RegisterBenchmark("sensrhs/leg3/rhs", [](benchmark::State& st) { sensRhs(st, leg, 0); })
       ->Unit(benchmark::kMicrosecond);

@@ -84,6 +84,7 @@ struct RunArgs {
   std::string html;    ///< --html: the viewer of the run (docs/viewer.md)
   std::string max_output;  ///< --max-output SIZE ("": kDefaultMaxOutput)
   std::vector<std::string> sensitivity;  ///< --sensitivity KEY (repeatable)
+  bool sensitivity_error_control = false;  ///< --sensitivity-error-control
   bool quiet = false;
 };
 
@@ -163,7 +164,7 @@ int runRun(const RunArgs& args) {
     std::vector<exodyn::sim::SensitivityParameter> params;
     for (const SensitivityKey& k : sens_keys) params.push_back(k.parameter);
     try {
-      sens = std::make_unique<exodyn::sim::Sensitivity>(sim, std::move(params));
+      sens = std::make_unique<exodyn::sim::Sensitivity>(sim, std::move(params), args.sensitivity_error_control);
     } catch (const std::invalid_argument& e) {
       std::cerr << cfg.source << ": --sensitivity: " << e.what() << '\n';
       return kExitUsage;
@@ -358,6 +359,9 @@ CommandAction addRunCommand(CLI::App& app) {
       ->type_name("KEY")
       ->expected(1)
       ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+  cmd->add_flag("--sensitivity-error-control", args->sensitivity_error_control,
+                "with --sensitivity: put the sensitivities in CVODES' error test (about twice the steps; "
+                "default: out of it, as in CVODES; docs/simulation.md 8.3)");
   cmd->add_flag("-q,--quiet", args->quiet,
                 "no progress line, and no notes after an error on what was written (the error "
                 "messages stay)");

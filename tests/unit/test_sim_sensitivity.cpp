@@ -172,12 +172,15 @@ TEST_CASE("sensitivity right-hand side against finite differences of the right-h
 }
 
 TEST_CASE("sensitivities of a run against finite differences of two runs", "[sim][sensitivity]") {
+  // The default (the sensitivities outside CVODES' error test) and with them in it.
+  const bool error_control = GENERATE(false, true);
   const Setup base = makeSetup();
   const double t_end = 0.6;
   exodyn::sim::Simulator sim(base.model, base.inputs, tight(t_end));
   const std::vector<Par> params = parameters(sim.system().model());
-  exodyn::sim::Sensitivity sens(sim, params);
+  exodyn::sim::Sensitivity sens(sim, params, error_control);
   sim.setHooks(&sens);
+  INFO("error control " << error_control);
   Eigen::MatrixXd dq_end, dqd_end;
   const auto res = sim.run(base.q0, base.qd0, [&](const exodyn::sim::SimulationSample&) {
     dq_end = sens.dq();
@@ -229,12 +232,18 @@ TEST_CASE("sensitivities of a run against finite differences of two runs", "[sim
       }
     }
     {
+      // W⁺ alone: its quadrature is first order in the step on a step where P changes sign
+      // (§8.2), in the sensitivity run and in the two runs of the difference alike. Without
+      // error control the sensitivity run takes the plain run's steps, about twice as long
+      // as with it (bench_sensitivity: 3 669 against 7 033), and the two estimates differ
+      // up to 16 % (n1 on M_phi_2): 20 % there, 10 % with error control as before.
+      const double tol = error_control ? 0.1 : 0.2;
       const double h = 1e-3 * scale;
       const Ends a = runAt(h), b = runAt(-h);
       for (std::size_t k = 0; k < a.aw.size(); ++k) {
         const double fp = (a.aw[k].positive - b.aw[k].positive) / (2 * h);
         INFO("actuator " << a.aw[k].name);
-        CHECK(std::abs(fp - sens.dPositiveWork()(static_cast<Eigen::Index>(k), c)) <= 0.1 * std::max(0.1, std::abs(fp)));
+        CHECK(std::abs(fp - sens.dPositiveWork()(static_cast<Eigen::Index>(k), c)) <= tol * std::max(0.1, std::abs(fp)));
       }
     }
   }

@@ -105,10 +105,12 @@ class Sensitivity : public RunHooks {
 
   /// Throws std::invalid_argument naming the parameter or the feature that is not
   /// supported (joint motors, external forces, a field of a signal that is not a sine, …).
-  /// `error_control`: the sensitivities enter CVODES' error test (the default; without it
-  /// the run takes the plain run's steps and the sensitivities are only as accurate as
-  /// those steps make them, docs/simulation.md §8.3).
-  Sensitivity(Simulator& sim, std::vector<SensitivityParameter> params, bool error_control = true)
+  /// `error_control`: the sensitivities enter CVODES' error test. Off by default, as in
+  /// CVODES itself: the run then takes the plain run's steps (half as many as with it on the
+  /// leg of bench_sensitivity) and the sensitivities are as accurate as those steps and the
+  /// corrector's convergence test make them, which the finite-difference tests check
+  /// (docs/simulation.md §8.3, §8.4). On: their local errors are controlled as the state's.
+  Sensitivity(Simulator& sim, std::vector<SensitivityParameter> params, bool error_control = false)
       : sim_(sim), sys_(sim.system()), params_(std::move(params)), data_(sys_.model()), dd_(sys_.model()),
         error_control_(error_control) {
     const Model& m = sys_.model();
@@ -615,7 +617,7 @@ class Sensitivity : public RunHooks {
   std::vector<SensitivityParameter> params_;
   Data data_;
   DerivativeData dd_;
-  bool error_control_ = true;
+  bool error_control_ = false;
   bool uses_link_params_ = false;
   void* mem_ = nullptr;
   N_Vector* yS_ = nullptr;
