@@ -174,13 +174,16 @@ TEST_CASE("sensitivity right-hand side against finite differences of the right-h
 TEST_CASE("sensitivities of a run against finite differences of two runs", "[sim][sensitivity]") {
   // The default (the sensitivities outside CVODES' error test) and with them in it.
   const bool error_control = GENERATE(false, true);
+  const auto corrector = GENERATE(exodyn::sim::Sensitivity::Corrector::Staggered,
+                                  exodyn::sim::Sensitivity::Corrector::Simultaneous);
   const Setup base = makeSetup();
   const double t_end = 0.6;
   exodyn::sim::Simulator sim(base.model, base.inputs, tight(t_end));
   const std::vector<Par> params = parameters(sim.system().model());
   exodyn::sim::Sensitivity sens(sim, params, error_control);
+  sens.setCorrector(corrector);
   sim.setHooks(&sens);
-  INFO("error control " << error_control);
+  INFO("error control " << error_control << ", corrector " << static_cast<int>(corrector));
   Eigen::MatrixXd dq_end, dqd_end;
   const auto res = sim.run(base.q0, base.qd0, [&](const exodyn::sim::SimulationSample&) {
     dq_end = sens.dq();
