@@ -8,6 +8,7 @@
 #include <new>
 
 #include "exodyn/inverse_motion.hpp"
+#include "exodyn/sim/sensitivity.hpp"
 #include "exodyn/sim/system.hpp"
 #include "test_support.hpp"
 
@@ -189,4 +190,40 @@ TEST_CASE("no allocation in the derivatives after setup (issue #13)", "[allocati
     CHECK(dd.ddq_dq.allFinite());
     CHECK(dd.ddq_dp.allFinite());
   }
+}
+
+TEST_CASE("no allocation in the sensitivity right-hand side after setup (issue #13)", "[allocations][sensitivity]") {
+  // Both evaluations (sim/sensitivity.hpp), the system on its O(n) and its dense path:
+  // after a first call (which sizes nothing, but warms what might), none allocates.
+  const auto model = exotest::makeModel({-1, 0, 1, 0, 3}, 4);
+  std::vector<exodyn::LinkInputs> in(5);
+  in[0].torque_psi = exodyn::Torque::pd(exodyn::Signal::sine(0.1, 0.2, 2.0, 0.0), 30.0, 2.0);
+  in[1].length_mode = exodyn::LengthMode::Prescribed;
+  in[1].delta_length = exodyn::Signal::sine(0.0, 0.01, 5.0, 0.0);
+  in[2].axial_force = exodyn::Signal::sine(0.0, 3.0, 5.0, 0.0);
+  using Par = exodyn::sim::SensitivityParameter;
+  using Evaluation = exodyn::sim::Sensitivity::Evaluation;
+  for (bool dense : {false, true})
+    for (Evaluation e : {Evaluation::Directional, Evaluation::Dense}) {
+      exodyn::sim::SimulationOptions o;
+      exodyn::sim::Simulator sim(model, in, o);
+      sim.system().useDense(dense);
+      exodyn::sim::Sensitivity sens(sim, {Par::linkParameter(2, exodyn::rules::kStiffness, "k"),
+                                          Par::signal(1, Par::Input::DeltaLength, Par::Field::Amplitude, "A"),
+                                          Par::signal(0, Par::Input::TorquePsi, Par::Field::Kp, "kp")});
+      sens.setEvaluation(e);
+      auto& sys = sim.system();
+      const auto s = exotest::randomState(model, 4);
+      const int ns = sys.nstate();
+      std::vector<double> y(static_cast<std::size_t>(ns)), S(static_cast<std::size_t>(3 * ns), 0.1),
+          Sd(S.size());
+      sys.packState(s.q, s.qd, y.data());
+      bool ok = sens.sensitivityRhs(0.0, y.data(), S.data(), Sd.data());
+      Counting c;
+      for (int k = 1; k < 10; ++k) ok = ok && sens.sensitivityRhs(0.01 * (k / 2), y.data(), S.data(), Sd.data());
+      const long n = c.stop();
+      INFO("dense system " << dense << ", evaluation " << static_cast<int>(e));
+      CHECK(ok);
+      CHECK(n == 0);
+    }
 }
