@@ -119,12 +119,14 @@ struct ParsedConfig::Parsed {
   mutable std::once_flag unshare_once;
   mutable YAML::Node unshared;
   mutable Diagnostics unshare_diagnostics;
+  mutable SharedNodes unshared_shared;  ///< sharedNodes(unshared), for its copies
   bool owned = false;  ///< loadConfig(text, ...)'s own: its trees may be changed in place
   std::string base_dir;  ///< LoadOptions::base_dir's default: the directory of `source`
   const YAML::Node& withOverrides() const {
     std::call_once(unshare_once, [this]() {
       unshared = owned ? doc : deepCopy(doc);
       unshareAliases(unshared, unshare_diagnostics);
+      if (!owned) unshared_shared = sharedNodes(unshared);
     });
     return unshared;
   }
@@ -183,7 +185,7 @@ LoadResult loadParsed(const ParsedConfig::Parsed& parsed, const LoadOptions& opt
   } else {
     const YAML::Node& tree = parsed.withOverrides();
     for (const Diagnostic& d : parsed.unshare_diagnostics.items()) res.diagnostics.items().push_back(d);
-    YAML::Node doc = parsed.owned ? tree : deepCopy(tree);
+    YAML::Node doc = parsed.owned ? tree : deepCopy(tree, parsed.unshared_shared);
     overrides = applyOverrides(doc, options.overrides, res.diagnostics);
     readConfigDocument(ctx, cfg, base_dir, doc);
   }

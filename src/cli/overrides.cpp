@@ -192,6 +192,19 @@ std::vector<Override> applyOverrides(YAML::Node doc, const std::vector<std::stri
 
 void relocateOverrides(const std::vector<Override>& overrides, Diagnostics& diag, SourceMarks& marks) {
   if (overrides.empty()) return;
+  // A path below an override's (or a key it created) is written starting with that path's
+  // text: a key path without such a start is parsed no further (exosim sweep relocates every
+  // mark of every run).
+  std::vector<std::string> starts;
+  for (const Override& o : overrides) {
+    starts.push_back(o.path.str());
+    for (const KeyPath& c : o.created) starts.push_back(c.str());
+  }
+  auto maybe = [&](const std::string& key) {
+    for (const std::string& s : starts)
+      if (key.compare(0, s.size(), s) == 0) return true;
+    return false;
+  };
   for (Diagnostic& d : diag.items()) {
     if (d.mark.origin > 0 || d.path.empty()) continue;
     const std::optional<KeyPath> p = KeyPath::parse(d.path);
@@ -204,6 +217,7 @@ void relocateOverrides(const std::vector<Override>& overrides, Diagnostics& diag
       d.anchor = relocated(*o, d.anchor);  // a table file named by a --set value
   }
   for (auto& [key, mark] : marks.all()) {
+    if (!maybe(key)) continue;
     const std::optional<KeyPath> p = KeyPath::parse(key);
     if (!p) continue;
     if (const Override* o = overrideOf(overrides, *p)) mark = relocated(*o, mark);

@@ -148,8 +148,7 @@ MapReader::MapReader(ReadContext& ctx, const YAML::Node& node, const KeyPath& pa
   }
   ok_ = true;
   ctx.marks.set(path, mark_);
-  std::vector<std::string> names;
-  for (const KeySpec& s : table) names.emplace_back(s.name);
+  std::vector<std::string> names;  // the known keys, for a message about an unknown one
   std::map<std::string, SourceMark> seen;  // every key, known or not
   std::vector<std::string> suggested;      // known keys offered by "did you mean"
   for (auto it = node.begin(); it != node.end(); ++it) {
@@ -172,12 +171,14 @@ MapReader::MapReader(ReadContext& ctx, const YAML::Node& node, const KeyPath& pa
     }
     seen[name] = markOf(k);
     bool known = false;
-    for (const std::string& n : names) known = known || n == name;
+    for (const KeySpec& spec : table) known = known || name == spec.name;
     if (known) {
       entries_[name] = {k, v};
       ctx.marks.set(kp, valueMark(name));
       continue;
     }
+    if (names.empty())
+      for (const KeySpec& spec : table) names.emplace_back(spec.name);
     std::string msg = "unknown key '" + name + "'";
     const std::string guess = didYouMean(name, names);
     if (!guess.empty()) {

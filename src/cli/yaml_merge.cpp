@@ -250,16 +250,22 @@ class Unsharer {
   bool failed_ = false;
 };
 
-/// The deep copy of deepCopy(): every node copied once into the memory of `owner_`.
+/// The deep copy of deepCopy(): every node copied once into the memory of `owner_`. With
+/// `shared` (sharedNodes() of the tree), only the nodes it lists are looked up and kept
+/// (every other node is reached once): the same copy without a table entry per node.
 class Copier {
  public:
+  explicit Copier(const SharedNodes* shared = nullptr) : shared_(shared) {}
   YAML::Node copy(const YAML::Node& node) {
     if (!node.IsDefined()) return node;
     const void* id = Access::id(node);
-    const auto done = copies_.find(id);
-    if (done != copies_.end()) return done->second;  // shared (or a cycle): stays so
+    const bool memo = !shared_ || shared_->ids.count(id) != 0;
+    if (memo) {
+      const auto done = copies_.find(id);
+      if (done != copies_.end()) return done->second;  // shared (or a cycle): stays so
+    }
     YAML::Node out = Access::likeOf(node, owner_);
-    copies_.emplace(id, out);
+    if (memo) copies_.emplace(id, out);
     if (node.IsMap())
       for (auto it = node.begin(); it != node.end(); ++it) out.force_insert(copy(it->first), copy(it->second));
     else if (node.IsSequence())
@@ -268,14 +274,44 @@ class Copier {
   }
 
  private:
+  const SharedNodes* shared_;
   YAML::Node owner_{YAML::NodeType::Null};  ///< a new document's memory
   std::unordered_map<const void*, YAML::Node> copies_;
 };
+
+/// sharedNodes()' walk, in the order of Copier::copy: a node seen again is shared.
+void findShared(const YAML::Node& node, std::unordered_set<const void*>& seen, SharedNodes& out) {
+  if (!node.IsDefined()) return;
+  const void* id = Access::id(node);
+  if (!seen.insert(id).second) {
+    out.ids.insert(id);
+    return;
+  }
+  if (node.IsMap())
+    for (auto it = node.begin(); it != node.end(); ++it) {
+      findShared(it->first, seen, out);
+      findShared(it->second, seen, out);
+    }
+  else if (node.IsSequence())
+    for (auto it = node.begin(); it != node.end(); ++it) findShared(*it, seen, out);
+}
 
 }  // namespace
 
 YAML::Node deepCopy(const YAML::Node& doc) {
   Copier c;
+  return c.copy(doc);
+}
+
+SharedNodes sharedNodes(const YAML::Node& doc) {
+  SharedNodes out;
+  std::unordered_set<const void*> seen;
+  findShared(doc, seen, out);
+  return out;
+}
+
+YAML::Node deepCopy(const YAML::Node& doc, const SharedNodes& shared) {
+  Copier c(&shared);
   return c.copy(doc);
 }
 

@@ -7,6 +7,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <cstddef>
+#include <unordered_set>
 
 #include "diagnostics.hpp"
 
@@ -44,5 +45,16 @@ bool unshareAliases(YAML::Node& doc, Diagnostics& diag);
 /// is copied once and reached twice in the copy too. Only reads `doc`: copies of one
 /// document may be made on several threads at once (ParsedConfig, config.hpp).
 YAML::Node deepCopy(const YAML::Node& doc);
+
+/// The nodes that `doc` reaches more than once (an alias left shared, a cycle): the only
+/// ones that deepCopy() has to look up. Made once for a tree copied many times.
+struct SharedNodes {
+  std::unordered_set<const void*> ids;
+};
+SharedNodes sharedNodes(const YAML::Node& doc);
+
+/// deepCopy(doc) with `shared` = sharedNodes(doc) (of this very tree, unchanged since): the
+/// same copy, without a lookup table of every node (exosim sweep copies the tree per run).
+YAML::Node deepCopy(const YAML::Node& doc, const SharedNodes& shared);
 
 }  // namespace exosim

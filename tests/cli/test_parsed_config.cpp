@@ -5,12 +5,16 @@
 // several threads at once.
 #include <catch2/catch.hpp>
 
+#include <yaml-cpp/yaml.h>
+
+#include <map>
 #include <string>
 #include <thread>
 #include <vector>
 
 #include "config.hpp"
 #include "config_args.hpp"
+#include "yaml_merge.hpp"
 
 namespace {
 
@@ -33,6 +37,23 @@ links:
     damping: 5
 simulation: {t_end: 1.0}
 )";
+
+/// A tree as text with its sharing: each node by type, text and mark, a node reached again
+/// as "#k" (k its first visit); `ids` collects the nodes (their identity: YAML::Node::is).
+struct Shape {
+  std::vector<YAML::Node> seen;
+  std::string of(const YAML::Node& n) {
+    for (std::size_t k = 0; k < seen.size(); ++k)
+      if (seen[k].is(n)) return "#" + std::to_string(k);
+    seen.push_back(n);
+    const std::string at = "@" + std::to_string(n.Mark().line) + ":" + std::to_string(n.Mark().column);
+    if (n.IsScalar()) return n.Scalar() + at;
+    std::string out = (n.IsMap() ? "{" : "[") + at;
+    for (auto it = n.begin(); it != n.end(); ++it)
+      out += n.IsMap() ? " " + of(it->first) + ": " + of(it->second) : " " + of(*it);
+    return out + (n.IsMap() ? "}" : "]");
+  }
+};
 
 std::string lines(const exosim::LoadResult& r) {
   std::string out;
@@ -75,6 +96,28 @@ TEST_CASE("a parsed config loads as its text does, with and without overrides", 
   same(parsed_bad, bad, {"links[0].mass=2"});
   const std::string syntax = "links: [\n";
   same(exosim::ParsedConfig(syntax, "p.yaml"), syntax, {"links[0].mass=2"});
+}
+
+TEST_CASE("deepCopy with the tree's shared nodes found once copies as deepCopy does", "[parsed]") {
+  // x reached twice (an alias), y a cycle (an alias inside its own anchor), z once.
+  const YAML::Node doc = YAML::Load("a: &x {p: 1, q: [2, 3]}\nb: *x\nc: &y [4, *y]\nz: {r: 5}\n");
+  const exosim::SharedNodes shared = exosim::sharedNodes(doc);
+  CHECK(shared.ids.size() == 2);
+  const YAML::Node plain = exosim::deepCopy(doc), fast = exosim::deepCopy(doc, shared);
+  const std::string want = Shape().of(doc);
+  INFO(want);
+  CHECK(want.find("b@1:0: #") != std::string::npos);  // the shape shows the sharing
+  CHECK(Shape().of(plain) == want);
+  CHECK(Shape().of(fast) == want);
+  // The copy shares no node with the original.
+  Shape a, b;
+  a.of(doc);
+  b.of(fast);
+  for (const YAML::Node& n : a.seen)
+    for (const YAML::Node& m : b.seen) CHECK_FALSE(n.is(m));
+  // A tree without sharing: none found.
+  CHECK(exosim::sharedNodes(YAML::Load("links: [{mass: 1, k: [1, 1]}, {mass: 1}]")).ids.empty());
+  CHECK(exosim::sharedNodes(YAML::Load(kText)).ids.size() == 2);  // *leg (twice) and *k
 }
 
 TEST_CASE("one load's overrides do not reach the next", "[parsed]") {
