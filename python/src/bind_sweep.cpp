@@ -109,7 +109,7 @@ void bindSweep(nb::module_& m) {
       [](const std::string& path) {
         std::string text, error;
         std::unique_ptr<PyStudy> out;
-        if (!exosim::readTextFile(path, &text, &error))
+        if (!exosim::readStudyFile(path, &text, &error))  // exosim sweep's size cap: exit 4
           return std::make_tuple(std::move(out), std::vector<DiagTuple>{DiagTuple{path, 0, 0, "", error, error}}, 4);
         exosim::StudyLoad loaded = exosim::loadStudy(text, path);
         int rc = 2;

@@ -85,8 +85,7 @@ std::string defaultOutput(const std::string& study) {
 
 int runSweepCommand(const SweepArgs& args) {
   std::string text, error;
-  // A study file has a config's size cap (exit 4 beyond it, rather than memory filled).
-  if (!readTextFile(args.study, &text, &error, kMaxConfigFileSize, "a study file")) {
+  if (!readStudyFile(args.study, &text, &error)) {  // a config's size cap: exit 4 beyond it
     std::cerr << "exosim: " << error << '\n';
     return kExitIo;
   }

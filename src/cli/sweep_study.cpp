@@ -536,6 +536,10 @@ StudyValue StudyParameter::quantile(double u) const {
   return numberValue(a);
 }
 
+bool readStudyFile(const std::string& path, std::string* text, std::string* error) {
+  return readTextFile(path, text, error, kMaxConfigFileSize, "a study file");
+}
+
 StudyLoad loadStudy(const std::string& text, const std::string& source) {
   StudyLoad res{std::nullopt, Diagnostics(source)};
   Study s;

@@ -78,6 +78,12 @@ struct StudyLoad {
 /// Parses and checks `text`, the contents of the study file `source`.
 StudyLoad loadStudy(const std::string& text, const std::string& source);
 
+/// Reads a study file ("-": standard input) with a config's size cap, kMaxConfigFileSize
+/// (exit 4 beyond it, rather than memory filled): readTextFile's message on failure ("cannot
+/// read 's.yaml': more than 16 MiB, the most a study file may have"). For exosim sweep and
+/// the Python package's exodyn.sweep.
+bool readStudyFile(const std::string& path, std::string* text, std::string* error);
+
 /// One run of the study.
 struct DesignPoint {
   long index = 0;                  ///< its place in the design's order, from 0

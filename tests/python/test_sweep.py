@@ -95,6 +95,30 @@ def test_bad_study_is_located():
     assert "a distribution needs a random or lhs design" in first.message
 
 
+def test_study_file_size_cap(tmp_path):
+    """A study file over 16 MiB (a config's cap) is refused unread, as exosim sweep refuses it
+    (exit 4, the same message), rather than filling memory; one at the cap is read."""
+    big = tmp_path / "big.yaml"
+    cap = 16 << 20
+    with open(big, "w") as f:
+        f.write(f"config: {GRID}\n")
+        f.write("#" * (cap - f.tell()) + "\n")  # cap + 1 bytes
+    assert big.stat().st_size == cap + 1
+    with pytest.raises(exodyn.StudyError) as e:
+        exodyn.study_runs(big)
+    assert e.value.exit_code == 4
+    message = f"cannot read '{big}': more than 16 MiB, the most a study file may have"
+    assert str(e.value) == message
+    r = exosim("sweep", big, "--dry-run", check=False)
+    assert (r.returncode, r.stderr.strip()) == (4, "exosim: " + message)
+    # One byte less is within the cap: read, then refused as a study (exit 2), not for its size.
+    with open(big, "r+") as f:
+        f.truncate(cap)
+    with pytest.raises(exodyn.StudyError) as e:
+        exodyn.study_runs(big)
+    assert e.value.exit_code == 2 and "16 MiB" not in str(e.value)
+
+
 def test_inverse_study_equals_exosim(tmp_path):
     """A study with `inverse` (each run exosim inverse of a motion): the same table from exodyn.sweep
     on its thread pool and on a Dask LocalCluster as from exosim sweep."""
