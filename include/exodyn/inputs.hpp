@@ -241,10 +241,15 @@ struct Torque {
   }
   bool isZero() const { return kind == Kind::Signal && signal.isZero(); }
 
-  double value(double t, double angle, double rate) const {
+  /// The torque at t for the angle and rate (docs/simulation.md §2.3). Generic in their
+  /// scalar, so that a dual number carries ∂M/∂angle = −kp, ∂M/∂rate = −kd (the forward
+  /// sensitivities of joint motors, sim/sensitivity.hpp).
+  template <typename S>
+  S value(double t, const S& angle, const S& rate) const {
     double v = 0, r = 0, a = 0;
     signal.eval(t, v, r, a);
-    return kind == Kind::Signal ? v : kp * (v - angle) + kd * (r - rate);
+    if (kind == Kind::Signal) return S(v);
+    return S(kp * (S(v) - angle) + kd * (S(r) - rate));
   }
 };
 

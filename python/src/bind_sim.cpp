@@ -323,7 +323,7 @@ void bindSimulation(nb::module_& m) {
       .def_ro("signal", &Torque::signal, "the torque, or the PD motor's reference angle")
       .def_ro("kp", &Torque::kp)
       .def_ro("kd", &Torque::kd)
-      .def("value", &Torque::value, nb::arg("t"), nb::arg("angle"), nb::arg("rate"),
+      .def("value", &Torque::value<double>, nb::arg("t"), nb::arg("angle"), nb::arg("rate"),
            "The torque at time t for the coordinate's angle and rate.");
   nb::implicitly_convertible<Signal, Torque>();
   nb::implicitly_convertible<double, Torque>();

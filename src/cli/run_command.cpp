@@ -155,9 +155,9 @@ int runRun(const RunArgs& args) {
   }
   std::unique_ptr<exodyn::sim::Sensitivity> sens;
   if (!sens_keys.empty()) {
-    if (cfg.simulation.method != exodyn::sim::SimulationOptions::Method::BDF) {
-      std::cerr << cfg.source << ": --sensitivity needs simulation.method bdf (CVODES), not "
-                << exodyn::sim::integrationMethodName(cfg.simulation.method) << '\n';
+    if (cfg.simulation.method == exodyn::sim::SimulationOptions::Method::ERK) {
+      std::cerr << cfg.source << ": --sensitivity needs CVODES (simulation.method bdf, adams or auto); "
+                << "erk (ARKODE) has no forward sensitivities: use method bdf\n";
       return kExitUsage;
     }
     std::vector<exodyn::sim::SensitivityParameter> params;
@@ -354,7 +354,7 @@ CommandAction addRunCommand(CLI::App& app) {
                   "also integrate the forward sensitivities of the run to the parameter at this key path "
                   "(repeatable): links[i].stiffness, links[i].length.delta.sine.amplitude, "
                   "links[i].initial.psi, ...; writes d(x)/d(KEY) columns and the summary's "
-                  "\"sensitivities\" (docs/config.md, \"Sensitivities\"); method bdf")
+                  "\"sensitivities\" (docs/config.md, \"Sensitivities\"); method bdf, adams or auto")
       ->type_name("KEY")
       ->expected(1)
       ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);

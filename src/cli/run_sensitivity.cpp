@@ -20,6 +20,9 @@ const char* const kSupported =
     "links[i].force.{phi, psi, axial}.sine.{offset, amplitude, omega, phase}, "
     "links[i].force.{phi, psi}.pd.{kp, kd}, links[i].force.{phi, psi}.pd.reference.sine.{offset, amplitude, "
     "omega, phase}, links[i].length.delta.sine.{offset, amplitude, omega, phase}, "
+    "links[i].joint.motor.sine.{offset, amplitude, omega, phase} (a hinge; links[i].joint.motor[k]... for the "
+    "axis k of a universal joint), links[i].joint.motor.pd.{kp, kd}, "
+    "links[i].joint.motor.pd.reference.sine.{offset, amplitude, omega, phase}, "
     "links[i].initial.{phi, psi, length, phi_rate, psi_rate, length_rate}";
 
 std::optional<Par::Field> sineField(const std::string& k) {
@@ -43,6 +46,11 @@ std::optional<SensitivityKey> sensitivityKey(const Config& cfg, const std::strin
   const std::vector<KeyPath::Segment>& s = path->segments();
   auto isKey = [&](std::size_t k, const char* name) { return k < s.size() && !s[k].is_index && s[k].key == name; };
   const std::string supported = std::string("not a parameter of a sensitivity run; supported: ") + kSupported;
+  // A table's values are inputs of the run, not parameters (docs/config.md, "Sensitivities").
+  for (const KeyPath::Segment& seg : s)
+    if (!seg.is_index && seg.key == "table")
+      return fail("a table's values are inputs of the run, not parameters of a sensitivity run; supported: " +
+                  std::string(kSupported));
   if (!(isKey(0, "links") && s.size() >= 3 && s[1].is_index && !s[2].is_index)) return fail(supported);
   const int n = cfg.nlinks();
   if (s[1].index >= static_cast<std::size_t>(n))
@@ -76,7 +84,8 @@ std::optional<SensitivityKey> sensitivityKey(const Config& cfg, const std::strin
     return out;
   }
   // A signal: force.{phi,psi,axial}.sine.F, force.{phi,psi}.pd.{kp,kd},
-  // force.{phi,psi}.pd.reference.sine.F, length.delta.sine.F.
+  // force.{phi,psi}.pd.reference.sine.F, length.delta.sine.F, and the joint motors'
+  // joint.motor[.k].{sine.F, pd.kp, pd.kd, pd.reference.sine.F}.
   std::optional<Par::Input> input;
   std::size_t at = 4;
   if (k2 == "force" && s.size() >= 5 && !s[3].is_index) {
@@ -85,9 +94,20 @@ std::optional<SensitivityKey> sensitivityKey(const Config& cfg, const std::strin
     if (s[3].key == "axial") input = Par::Input::AxialForce;
   } else if (k2 == "length" && isKey(3, "delta")) {
     input = Par::Input::DeltaLength;
+  } else if (k2 == "joint" && isKey(3, "motor")) {
+    // A hinge has one motor (joint.motor), a universal joint a list of two (joint.motor[k]).
+    const bool hinge = cfg.joints.joint(i).kind == exodyn::JointKind::Hinge;
+    const bool indexed = s.size() > 4 && s[4].is_index;
+    if (hinge && indexed) return fail("the link's joint is a hinge: its one motor is joint.motor, not a list");
+    if (!hinge && !indexed)
+      return fail("the link's joint has two axes: name the motor by its axis, joint.motor[0] or joint.motor[1]");
+    if (indexed && s[4].index > 1) return fail("a joint has motors on axes 0 and 1 only");
+    input = indexed && s[4].index == 1 ? Par::Input::JointMotor2 : Par::Input::JointMotor1;
+    at = indexed ? 5 : 4;
   }
   if (!input) return fail(supported);
-  const bool torque = *input == Par::Input::TorquePhi || *input == Par::Input::TorquePsi;
+  const bool motor = *input == Par::Input::JointMotor1 || *input == Par::Input::JointMotor2;
+  const bool torque = *input == Par::Input::TorquePhi || *input == Par::Input::TorquePsi || motor;
   bool reference = false;
   if (torque && isKey(at, "pd")) {
     if (s.size() == at + 2 && (isKey(at + 1, "kp") || isKey(at + 1, "kd"))) {
@@ -109,7 +129,10 @@ std::optional<SensitivityKey> sensitivityKey(const Config& cfg, const std::strin
   // The key must name what the config has: a PD reference under pd, an open-loop sine else.
   const exodyn::LinkInputs& in = cfg.inputs[static_cast<std::size_t>(i)];
   if (torque) {
-    const exodyn::Torque& t = *input == Par::Input::TorquePhi ? in.torque_phi : in.torque_psi;
+    const exodyn::Torque& t = *input == Par::Input::TorquePhi   ? in.torque_phi
+                              : *input == Par::Input::TorquePsi ? in.torque_psi
+                              : *input == Par::Input::JointMotor1 ? in.joint_motor[0]
+                                                                  : in.joint_motor[1];
     if (reference != (t.kind == exodyn::Torque::Kind::PD))
       return fail(reference ? "the torque is not a PD motor" : "the torque is a PD motor: name its reference (" +
                                                                    key.substr(0, key.rfind(".sine")) + ".pd.reference.sine...)");

@@ -8,6 +8,7 @@
 #include <new>
 
 #include "exodyn/inverse_motion.hpp"
+#include "exodyn/sim/input_derivatives.hpp"
 #include "exodyn/sim/system.hpp"
 #include "test_support.hpp"
 
@@ -189,4 +190,33 @@ TEST_CASE("no allocation in the derivatives after setup (issue #13)", "[allocati
     CHECK(dd.ddq_dq.allFinite());
     CHECK(dd.ddq_dp.allFinite());
   }
+}
+
+TEST_CASE("no allocation in the joint motors' and external forces' derivatives (issue #13)",
+          "[allocations][sensitivity]") {
+  // sim/input_derivatives.hpp: the dual number's derivative part has a fixed size.
+  const auto model = exotest::makeModel(exotest::chainParents(3), 5);
+  std::vector<exodyn::LinkInputs> in(3);
+  in[0].joint_motor[0] = exodyn::Torque::open(exodyn::Signal::sine(0.5, 2.0, 3.0, 0.2));
+  in[0].joint_motor[1] = exodyn::Torque::pd(exodyn::Signal::sine(0.1, 0.2, 2.0, 0.3), 15.0, 1.0);
+  in[2].joint_motor[1] = exodyn::Torque::open(exodyn::Signal::constant(0.7));
+  exodyn::ExternalForce f;
+  f.link = 2;
+  f.at = 0.6;
+  f.force[0] = exodyn::Signal::sine(1.0, 3.0, 5.0, 0.4);
+  exodyn::sim::SimulationSystem sys(model, in, exodyn::Joints(model), {f});
+  exodyn::sim::JointInputDerivatives jd(sys);
+  const auto s = exotest::randomState(model, 4);
+  std::vector<double> y(static_cast<std::size_t>(sys.nstate())), yd(y.size());
+  sys.packState(s.q, s.qd, y.data());
+  REQUIRE(sys.rhs(0.1, y.data(), yd.data()));
+  const Eigen::VectorXd dq = s.qdd, dqd = s.Q;
+  Counting c;
+  double acc = 0.0;
+  for (int k = 0; k < 5; ++k) {
+    jd.evaluate(0.1, dq, dqd, 0, 0, 1.0);
+    acc += jd.dQ().sum() + jd.powerDerivative(sys.actuators()[0]);
+  }
+  CHECK(c.stop() == 0);
+  CHECK(std::isfinite(acc));
 }

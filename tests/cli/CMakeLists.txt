@@ -123,10 +123,18 @@ if(TARGET exodyn::sim)
   exosim_usage_test(run_sensitivity_not_sine 2 stderr
     "--sensitivity: sensitivity parameter 'links[0].force.phi.sine.amplitude': the signal is not a sine"
     run ${EXOSIM_EXAMPLES_DIR}/one_link.yaml -o /dev/null --sensitivity links[0].force.phi.sine.amplitude)
-  exosim_usage_test(run_sensitivity_method 2 stderr "--sensitivity needs simulation.method bdf (CVODES), not adams"
-    run ${EXOSIM_EXAMPLES_DIR}/one_link.yaml -o /dev/null --set simulation.method=adams --sensitivity links[0].mass)
-  exosim_usage_test(run_sensitivity_external_force 2 stderr "sensitivities of a run with external forces are not supported (Fx_ext_1)"
-    run ${EXOSIM_EXAMPLES_DIR}/gait/stance_grf.yaml -o /dev/null --set simulation.t_end=0.1 --sensitivity links[0].mass)
+  exosim_usage_test(run_sensitivity_method 2 stderr
+    "--sensitivity needs CVODES (simulation.method bdf, adams or auto); erk (ARKODE) has no forward sensitivities: use method bdf"
+    run ${EXOSIM_EXAMPLES_DIR}/one_link.yaml -o /dev/null --set simulation.method=erk --sensitivity links[0].mass)
+  exosim_usage_test(run_sensitivity_table 2 stderr
+    "--sensitivity external_forces[0].force[0].table.scale: a table's values are inputs of the run, not parameters of a sensitivity run"
+    run ${EXOSIM_EXAMPLES_DIR}/gait/stance_grf.yaml -o /dev/null --set simulation.t_end=0.1 --sensitivity external_forces[0].force[0].table.scale)
+  exosim_usage_test(run_sensitivity_no_motor 2 stderr
+    "--sensitivity: sensitivity parameter 'links[0].joint.motor[1].sine.amplitude': the link's joint has no motor on that axis"
+    run ${EXOSIM_EXAMPLES_DIR}/gait/leg_swing.yaml -o /dev/null --set simulation.t_end=0.1 --sensitivity links[0].joint.motor[1].sine.amplitude)
+  exosim_usage_test(run_sensitivity_hinge 2 stderr
+    "--sensitivity links[1].joint.motor[0].pd.kp: the link's joint is a hinge: its one motor is joint.motor, not a list"
+    run ${EXOSIM_EXAMPLES_DIR}/gait/leg_swing.yaml -o /dev/null --set simulation.t_end=0.1 --sensitivity links[1].joint.motor[0].pd.kp)
   exosim_usage_test(run_bad_config 2 stderr "bad/out_of_range.yaml:4:11: links[0].mass: must be > 0"
     run bad/out_of_range.yaml -o /dev/null)
   set(EXOSIM_USAGE_DEFS "-DSTDIN=${EXOSIM_EXAMPLES_DIR}/three_link.yaml")
@@ -180,6 +188,44 @@ if(TARGET exodyn::sim)
               --key links[0].stiffness --key links[1].length.delta.sine.amplitude
               --key links[0].force.phi.pd.reference.sine.phase
               --t-end 0.5 --workdir ${RUN_WORK}/sens_two_legs)
+    # The gait examples, with joint motors set on them (their own are 0): a sine knee motor
+    # and a PD hip motor on leg_swing, under method auto (no elastic link: Adams); a PD knee
+    # motor under the measured ground reaction (external forces from tables) on stance_grf.
+    add_test(NAME cli.sensitivity.leg_swing
+      COMMAND ${EXOSIM_TEST_PYTHON} ${CHECK_SENS} $<TARGET_FILE:exosim> ${EXOSIM_EXAMPLES_DIR}/gait/leg_swing.yaml
+              --set "links[1].joint.motor={sine: {offset: 1, amplitude: 3, omega: 5.094476, phase: 40}}"
+              "--set=links[0].joint.motor=[{pd: {kp: 150, kd: 8, reference: {sine: {offset: 10, amplitude: 20, omega: 5.094476}}}}, null]"
+              --key links[1].joint.motor.sine.amplitude --key links[1].joint.motor.sine.phase
+              --key links[0].joint.motor[0].pd.kp --key links[0].joint.motor[0].pd.reference.sine.amplitude
+              --key links[1].length.delta.sine.amplitude --key links[0].mass
+              --t-end 0.5 --workdir ${RUN_WORK}/sens_leg_swing)
+    add_test(NAME cli.sensitivity.leg_swing_adams
+      COMMAND ${EXOSIM_TEST_PYTHON} ${CHECK_SENS} $<TARGET_FILE:exosim> ${EXOSIM_EXAMPLES_DIR}/gait/leg_swing.yaml
+              --set simulation.method=auto --method adams
+              --set "links[1].joint.motor={sine: {offset: 1, amplitude: 3, omega: 5.094476, phase: 40}}"
+              --key links[1].joint.motor.sine.omega --key links[1].com_ratio
+              --t-end 0.5 --workdir ${RUN_WORK}/sens_leg_swing_adams)
+    # The ground reaction's tables interpolate a 600 Hz record linearly: the powers have a kink
+    # at every sample, which the run's 3-point quadrature of W integrates with an error that
+    # changes with the steps, so the difference of two runs' W is noisy at the default step
+    # (1e-4 relative: 4e-4 off); larger steps (1e-3; 1e-2 for the phase, 0.18 deg) bring it
+    # to 5e-5, 3e-5 (noise falling as 1/h: the derivative agrees).
+    add_test(NAME cli.sensitivity.stance_grf
+      COMMAND ${EXOSIM_TEST_PYTHON} ${CHECK_SENS} $<TARGET_FILE:exosim> ${EXOSIM_EXAMPLES_DIR}/gait/stance_grf.yaml
+              "--set=links[1].joint.motor={pd: {kp: 80, kd: 4, reference: -5}}"
+              --key links[1].joint.motor.pd.kp --key links[1].joint.motor.pd.kd
+              --key links[0].mass --key links[1].rest_length
+              --step 1e-3 --t-end 0.5 --workdir ${RUN_WORK}/sens_stance_grf)
+    # The example as it is (no motor: the leg folds under the ground reaction).
+    add_test(NAME cli.sensitivity.stance_grf_as_is
+      COMMAND ${EXOSIM_TEST_PYTHON} ${CHECK_SENS} $<TARGET_FILE:exosim> ${EXOSIM_EXAMPLES_DIR}/gait/stance_grf.yaml
+              --key links[1].inertia --key links[0].com_ratio
+              --t-end 0.5 --workdir ${RUN_WORK}/sens_stance_grf_as_is)
+    add_test(NAME cli.sensitivity.stance_grf_phase
+      COMMAND ${EXOSIM_TEST_PYTHON} ${CHECK_SENS} $<TARGET_FILE:exosim> ${EXOSIM_EXAMPLES_DIR}/gait/stance_grf.yaml
+              "--set=links[1].joint.motor={pd: {kp: 80, kd: 4, reference: -5}}"
+              --key links[1].length.delta.sine.phase
+              --step 1e-2 --t-end 0.5 --workdir ${RUN_WORK}/sens_stance_grf_phase)
     # The design example (examples/design/optimize_knee.py, docs/design.md): two L-BFGS-B
     # iterations over exosim --sensitivity; skipped (77) without SciPy.
     add_test(NAME cli.design.optimize_knee

@@ -3,11 +3,14 @@
 runs (docs/config.md, "Sensitivities"; docs/simulation.md 8).
 
     check_sensitivity.py EXOSIM CONFIG --key KEY [--key KEY2]... --t-end T --workdir DIR
-                         [--step H] [--tol TOL]
+                         [--step H] [--tol TOL] [--set KEY=VALUE]... [--method M]
 
 Runs CONFIG to t = T at rtol 1e-10, atol 1e-12 with --sensitivity for every key, in CSV,
 JSON Lines and .sto, and for each key twice more without it, at KEY = p +- h (h = H max(|p|,
 1), p the key's value in `--print-config`), and checks:
+(--set: overrides given to every run, before the key's own, e.g. a joint motor for the
+config to have one; --method: the method the summary must report, e.g. adams for auto.)
+Under `angles: deg` an angle key's p is converted back to degrees (--print-config writes rad).
 
 - exit 0; the columns d(c)/d(KEY), then d(dc)/d(KEY) for every coordinate c, after the
   usual ones; the three formats hold the same numbers;
@@ -72,6 +75,14 @@ def lookup(cfg, key):
     return float(node)
 
 
+def is_angle(key):
+    """The key's value is an angle under `angles: deg` (docs/config.md, "Angles in degrees"):
+    a sine's phase, a PD reference's offset and amplitude, an initial angle or rate."""
+    last = key.rsplit(".", 1)[-1]
+    return (last == "phase" or (".pd.reference." in key and last in ("offset", "amplitude"))
+            or (".initial." in key and last in ("phi", "psi", "phi_rate", "psi_rate")))
+
+
 def main():
     global ARGS, COMMON
     ap = argparse.ArgumentParser()
@@ -82,11 +93,15 @@ def main():
     ap.add_argument("--step", type=float, default=1e-4)
     ap.add_argument("--tol", type=float, default=1e-4)
     ap.add_argument("--workdir", required=True)
+    ap.add_argument("--set", action="append", default=[], dest="overrides")
+    ap.add_argument("--method", help="the method the run must have used (its summary's 'method')")
     ARGS = ap.parse_args()
     os.makedirs(ARGS.workdir, exist_ok=True)
     T = ARGS.t_end
     COMMON = ["--set", "simulation.t_end=%r" % T, "--set", "simulation.dt_out=%r" % (T / 4),
               "--set", "simulation.rtol=1e-10", "--set", "simulation.atol=1e-12"]
+    for o in ARGS.overrides:
+        COMMON += ["--set", o]
     w = lambda name: os.path.join(ARGS.workdir, name)
     sens_args = sum((["--sensitivity", k] for k in ARGS.key), [])
     summary = run(sens_args, w("sens.csv"), w("sens.json"))
@@ -111,6 +126,8 @@ def main():
     for c in want:
         if jl.get(c) != last[c] or sto.get(c) != last[c]:
             fail("column %s: CSV %r, JSON Lines %r, .sto %r" % (c, last[c], jl.get(c), sto.get(c)))
+    if ARGS.method and summary.get("method") != ARGS.method:
+        fail("the run used method %r, expected %r" % (summary.get("method"), ARGS.method))
     s = summary.get("sensitivities")
     if not s or s["parameters"] != ARGS.key:
         fail("the summary's sensitivities.parameters are %r" % (s and s["parameters"]))
@@ -122,9 +139,14 @@ def main():
     p = subprocess.run([ARGS.exosim, "run", ARGS.config, "--print-config"] + COMMON,
                        capture_output=True, text=True, check=True)
     cfg = yaml.safe_load(p.stdout)
+    # --print-config writes angles in rad; --set reads them in the config's unit.
+    deg = yaml.safe_load(open(ARGS.config)).get("angles") == "deg"
+    for o in ARGS.overrides:
+        if o.replace(" ", "") in ("angles=deg", "angles=rad"):
+            deg = o.replace(" ", "") == "angles=deg"
     worst = 0.0
     for j, k in enumerate(ARGS.key):
-        p0 = lookup(cfg, k)
+        p0 = lookup(cfg, k) * (180.0 / math.pi if deg and is_angle(k) else 1.0)
         h = ARGS.step * max(abs(p0), 1.0)
         ends, sums = [], []
         for side, v in (("p", p0 + h), ("m", p0 - h)):

@@ -12,6 +12,7 @@
 #pragma once
 
 #include <cvodes/cvodes.h>
+#include <sunnonlinsol/sunnonlinsol_fixedpoint.h>
 
 #include <Eigen/Cholesky>
 #include <Eigen/Core>
@@ -22,6 +23,7 @@
 #include <vector>
 
 #include "exodyn/derivatives.hpp"
+#include "exodyn/sim/input_derivatives.hpp"
 #include "exodyn/sim/simulator.hpp"
 
 namespace exodyn {
@@ -34,7 +36,9 @@ struct SensitivityParameter {
     Signal,   ///< a field of the sine (or PD gain) of one input of link `link`
     Initial,  ///< the initial value of q[coordinate] (rate: of q̇[coordinate])
   };
-  enum class Input { TorquePhi, TorquePsi, AxialForce, DeltaLength };
+  /// The input of link `link` whose field is the parameter: a torque on φ or ψ, the axial
+  /// force, a prescribed Δl(t), or the motor on axis 1 or 2 of the link's joint (T1).
+  enum class Input { TorquePhi, TorquePsi, AxialForce, DeltaLength, JointMotor1, JointMotor2 };
   /// A sine's fields, or a PD motor's gains; `reference`: the field is of a PD motor's
   /// reference angle rather than of an open-loop signal.
   enum class Field { Offset, Amplitude, Omega, Phase, Kp, Kd };
@@ -95,32 +99,41 @@ inline void sineFieldDerivative(const Signal& s, SensitivityParameter::Field f, 
   }
 }
 
+/// ∂M/∂field of a torque M = value(t, angle, rate) (Torque::value) at fixed angle and rate:
+/// a field of an open-loop sine, of a PD motor's sine reference (kp ∂ref + kd ∂ref'), or a PD
+/// gain (ref − angle, ref' − rate); docs/simulation.md §2.3, §8.1.
+inline double torqueFieldDerivative(const Torque& tq, SensitivityParameter::Field f, double t, double angle,
+                                    double rate) {
+  using F = SensitivityParameter::Field;
+  if (tq.kind == Torque::Kind::PD && (f == F::Kp || f == F::Kd)) {
+    double v = 0, r = 0, a = 0;
+    tq.signal.eval(t, v, r, a);
+    return f == F::Kp ? v - angle : r - rate;
+  }
+  double dv = 0, dr = 0, da = 0;
+  sineFieldDerivative(tq.signal, f, t, dv, dr, da);
+  return tq.kind == Torque::Kind::PD ? tq.kp * dv + tq.kd * dr : dv;
+}
+
 /// The forward sensitivities of one Simulator's runs: attach with Simulator::setHooks(&s)
-/// (the run must use method bdf). During the run, sample() callbacks see the sensitivities
+/// (the run must use CVODES: method bdf or adams, or auto). During the run, sample() callbacks see the sensitivities
 /// of the sample (stateSensitivity()); after it, the work metrics' (docs/simulation.md §8).
 class Sensitivity : public RunHooks {
  public:
   using Vector = Eigen::VectorXd;
   using Matrix = Eigen::MatrixXd;
 
-  /// Throws std::invalid_argument naming the parameter or the feature that is not
-  /// supported (joint motors, external forces, a field of a signal that is not a sine, …).
+  /// Throws std::invalid_argument naming the parameter that is not supported (a field of a
+  /// signal that is not a sine, a PD gain of an open-loop torque, …).
   /// `error_control`: the sensitivities enter CVODES' error test (the default; without it
   /// the run takes the plain run's steps and the sensitivities are only as accurate as
   /// those steps make them, docs/simulation.md §8.3).
   Sensitivity(Simulator& sim, std::vector<SensitivityParameter> params, bool error_control = true)
       : sim_(sim), sys_(sim.system()), params_(std::move(params)), data_(sys_.model()), dd_(sys_.model()),
-        error_control_(error_control) {
+        error_control_(error_control), joint_inputs_(sys_) {
     const Model& m = sys_.model();
     const int n = m.nlinks(), nq = m.nq();
     if (params_.empty()) throw std::invalid_argument("no sensitivity parameter given");
-    for (const Actuator& a : sys_.actuators()) {
-      if (a.kind == Actuator::Kind::JointMotor)
-        throw std::invalid_argument("sensitivities of a run with joint motors are not supported (" +
-                                    linkLabel(a.link, m.link(a.link).name) + " has one: " + a.name + ")");
-      if (a.kind == Actuator::Kind::ExternalForce)
-        throw std::invalid_argument("sensitivities of a run with external forces are not supported (" + a.name + ")");
-    }
     for (const SensitivityParameter& p : params_) {
       const std::string where = "sensitivity parameter '" + p.name + "': ";
       if (p.kind == SensitivityParameter::Kind::Initial) {
@@ -137,14 +150,17 @@ class Sensitivity : public RunHooks {
         uses_link_params_ = true;
         continue;
       }
-      const LinkInputs& in = sys_.inputs()[static_cast<std::size_t>(p.link)];
       using I = SensitivityParameter::Input;
       using F = SensitivityParameter::Field;
       if (p.input == I::DeltaLength && !(sys_.prescribed(p.link) && !sys_.rigid(p.link)))
         throw std::invalid_argument(where + "the link's length is not prescribed");
       if ((p.input == I::AxialForce) && sys_.prescribed(p.link))
         throw std::invalid_argument(where + "the link's length is imposed: its axial force is not used");
-      const Torque* tq = p.input == I::TorquePhi ? &in.torque_phi : p.input == I::TorquePsi ? &in.torque_psi : nullptr;
+      if (p.input == I::JointMotor2 && sys_.joints().joint(p.link).kind == JointKind::Hinge)
+        throw std::invalid_argument(where + "the link's joint is a hinge: it has one motor (axis 1)");
+      if (isMotor(p.input) && !sys_.motorUsed(p.link, motorAxis(p.input)))
+        throw std::invalid_argument(where + "the link's joint has no motor on that axis (or its torque is 0)");
+      const Torque* tq = torqueOf(p);
       if (p.field == F::Kp || p.field == F::Kd) {
         if (!tq || tq->kind != Torque::Kind::PD) throw std::invalid_argument(where + "the input is not a PD motor");
         continue;
@@ -155,6 +171,8 @@ class Sensitivity : public RunHooks {
     }
     const int np = static_cast<int>(params_.size());
     dq_.setZero(nq, np);
+    dQx_.setZero(nq, np);
+    dPx_.setZero(static_cast<Eigen::Index>(sys_.actuators().size()), np);
     dqd_.setZero(nq, np);
     dqdd_.setZero(nq, np);
     rhs_.setZero(sys_.nfree(), np);
@@ -188,9 +206,9 @@ class Sensitivity : public RunHooks {
     dwork_.setZero();
     dpos_.setZero();
     dneg_.setZero();
-    if (integ.method() != SimulationOptions::Method::BDF)
-      return "sensitivities need method bdf (CVODES with a Newton solver), not " +
-             std::string(integrationMethodName(integ.method()));
+    if (integ.erk())
+      return "sensitivities need CVODES (method bdf, adams or auto); ARKODE's method erk has no forward "
+             "sensitivities: use method bdf";
     mem_ = integ.memory();
     const int np = nparams(), ns = sys_.nstate(), nf = sys_.nfree();
     yS_ = N_VCloneVectorArray(np, y);
@@ -203,7 +221,6 @@ class Sensitivity : public RunHooks {
       for (int k = 0; k < nf; ++k)
         if (sys_.freeCoordinates()[static_cast<std::size_t>(k)] == p.coordinate) s[p.rate ? nf + k : k] = 1.0;
     }
-    (void)ctx;
     pbar_.assign(static_cast<std::size_t>(np), 1.0);
     for (int j = 0; j < np; ++j) {
       const double v = std::abs(value(params_[static_cast<std::size_t>(j)]));
@@ -213,6 +230,14 @@ class Sensitivity : public RunHooks {
     if (flag == 0) flag = CVodeSetSensParams(mem_, nullptr, pbar_.data(), nullptr);
     if (flag == 0) flag = CVodeSensEEtolerances(mem_);
     if (flag == 0) flag = CVodeSetSensErrCon(mem_, error_control_ ? SUNTRUE : SUNFALSE);
+    if (flag == 0 && integ.method() == SimulationOptions::Method::Adams) {
+      // Adams runs with fixed-point iteration and no linear solver (sim/integrators.hpp):
+      // the staggered sensitivity corrector iterates the same way (CVODES' default for
+      // sensitivities is a Newton solver, which needs one).
+      nls_ = SUNNonlinSol_FixedPointSens(np, y, 0, ctx);
+      if (!nls_) return "SUNNonlinSol_FixedPointSens failed";
+      flag = CVodeSetNonlinearSolverSensStg(mem_, nls_);
+    }
     if (flag != 0) return "CVODES sensitivity setup failed: " + integ.flagName(flag);
     t0_ = sim_.options().t_start;
     have_stepped_ = false;
@@ -225,7 +250,11 @@ class Sensitivity : public RunHooks {
     if (!sensAt(t)) return;
     // powersAt left (q, q̇) (and q̈ with prescribed lengths) at (t, y) in the system.
     // A prescribed length's force F_p needs δq̈ (powersAt evaluated q̈ for it).
-    if (sys_.powersNeedRhs() && !directions(t)) return;
+    if (sys_.powersNeedRhs()) {
+      if (!directions(t)) return;
+    } else if (joint_inputs_.active()) {
+      jointInputDirections(t);
+    }
     sys_.actuatorOutputs();
     const Vector& P = sys_.actuatorPowers();
     for (Eigen::Index a = 0; a < na; ++a) {
@@ -265,15 +294,28 @@ class Sensitivity : public RunHooks {
  private:
   using Par = SensitivityParameter;
 
-  const Signal& signalOf(const SensitivityParameter& p) const {
+  static bool isMotor(Par::Input in) { return in == Par::Input::JointMotor1 || in == Par::Input::JointMotor2; }
+  static int motorAxis(Par::Input in) { return in == Par::Input::JointMotor2 ? 1 : 0; }
+
+  /// The torque whose field p is (M_φ, M_ψ or a joint motor), nullptr for the axial force
+  /// and Δl.
+  const Torque* torqueOf(const SensitivityParameter& p) const {
     const LinkInputs& in = sys_.inputs()[static_cast<std::size_t>(p.link)];
     switch (p.input) {
-      case Par::Input::TorquePhi: return in.torque_phi.signal;
-      case Par::Input::TorquePsi: return in.torque_psi.signal;
-      case Par::Input::AxialForce: return in.axial_force;
-      case Par::Input::DeltaLength: return in.delta_length;
+      case Par::Input::TorquePhi: return &in.torque_phi;
+      case Par::Input::TorquePsi: return &in.torque_psi;
+      case Par::Input::JointMotor1: return &in.joint_motor[0];
+      case Par::Input::JointMotor2: return &in.joint_motor[1];
+      case Par::Input::AxialForce:
+      case Par::Input::DeltaLength: return nullptr;
     }
-    return in.axial_force;
+    return nullptr;
+  }
+
+  const Signal& signalOf(const SensitivityParameter& p) const {
+    const LinkInputs& in = sys_.inputs()[static_cast<std::size_t>(p.link)];
+    if (const Torque* tq = torqueOf(p)) return tq->signal;
+    return p.input == Par::Input::AxialForce ? in.axial_force : in.delta_length;
   }
 
   /// The parameter's current value (for CVODES' scaling pbar).
@@ -284,16 +326,15 @@ class Sensitivity : public RunHooks {
       const double v[] = {L.mass, L.inertia, L.com_ratio, L.rest_length, L.stiffness, L.damping};
       return v[static_cast<int>(p.parameter)];
     }
-    const LinkInputs& in = sys_.inputs()[static_cast<std::size_t>(p.link)];
-    const Torque& tq = p.input == Par::Input::TorquePhi ? in.torque_phi : in.torque_psi;
+    const Torque* tq = torqueOf(p);
     const Signal& s = signalOf(p);
     switch (p.field) {
       case Par::Field::Offset: return s.offset;
       case Par::Field::Amplitude: return s.amplitude;
       case Par::Field::Omega: return s.omega;
       case Par::Field::Phase: return s.phase;
-      case Par::Field::Kp: return tq.kp;
-      case Par::Field::Kd: return tq.kd;
+      case Par::Field::Kp: return tq ? tq->kp : 0.0;
+      case Par::Field::Kd: return tq ? tq->kd : 0.0;
     }
     return 0.0;
   }
@@ -301,6 +342,8 @@ class Sensitivity : public RunHooks {
   void release() {
     if (yS_) N_VDestroyVectorArray(yS_, nparams());
     yS_ = nullptr;
+    if (nls_) SUNNonlinSolFree(nls_);
+    nls_ = nullptr;
   }
 
   /// The sensitivities at t from CVODES (S0 at the start) into s_ptr_, then the full
@@ -357,25 +400,9 @@ class Sensitivity : public RunHooks {
       const Torque& tq = coord == 0 ? in.torque_phi : in.torque_psi;
       const Par::Input mine = coord == 0 ? Par::Input::TorquePhi : Par::Input::TorquePsi;
       const bool own = p.kind == Par::Kind::Signal && p.link == i && p.input == mine;
-      if (tq.kind == Torque::Kind::PD) {
-        // M = kp (ref − q) + kd (ref' − q̇) (docs/simulation.md §2.3).
-        double v = 0, r = 0, a = 0;
-        tq.signal.eval(t, v, r, a);
-        d -= tq.kp * dq_(row, j) + tq.kd * dqd_(row, j);
-        if (own) {
-          if (p.field == Par::Field::Kp) d += v - sys_.q()[row];
-          else if (p.field == Par::Field::Kd) d += r - sys_.qd()[row];
-          else {
-            double dv = 0, dr = 0, da = 0;
-            sineFieldDerivative(tq.signal, p.field, t, dv, dr, da);
-            d += tq.kp * dv + tq.kd * dr;
-          }
-        }
-      } else if (own) {
-        double dv = 0, dr = 0, da = 0;
-        sineFieldDerivative(tq.signal, p.field, t, dv, dr, da);
-        d += dv;
-      }
+      // M = kp (ref − q) + kd (ref' − q̇) (docs/simulation.md §2.3).
+      if (tq.kind == Torque::Kind::PD) d -= tq.kp * dq_(row, j) + tq.kd * dqd_(row, j);
+      if (own) d += torqueFieldDerivative(tq, p.field, t, sys_.q()[row], sys_.qd()[row]);
       return d;
     }
     if (sys_.prescribed(i)) return 0.0;
@@ -413,12 +440,14 @@ class Sensitivity : public RunHooks {
     }
     llt_.compute(Mff_);
     if (llt_.info() != Eigen::Success) return false;
-    // Residual of the free rows: δQ_in − ∂ID/∂q δq − ∂ID/∂q̇ δq̇ − M_:p δq̈_p − ∂ID/∂p.
+    if (joint_inputs_.active()) jointInputDirections(t);
+    // Residual of the free rows: δQ_in − ∂ID/∂q δq − ∂ID/∂q̇ δq̇ − M_:p δq̈_p − ∂ID/∂p, δQ_in
+    // with the joint motors' and external forces' δQ (dQx_).
     for (int a = 0; a < nf; ++a) {
       const int ra = sys_.freeCoordinates()[static_cast<std::size_t>(a)];
       const int link = ra % m.nlinks(), coord = ra / m.nlinks();
       for (int j = 0; j < np; ++j) {
-        double r = inputDerivative(j, link, coord, t) - dd_.dtau_dq.row(ra).dot(dq_.col(j)) -
+        double r = inputDerivative(j, link, coord, t) + dQx_(ra, j) - dd_.dtau_dq.row(ra).dot(dq_.col(j)) -
                    dd_.dtau_dv.row(ra).dot(dqd_.col(j)) - idParameter(ra, j);
         for (int i : sys_.prescribedLinks()) r -= data_.M(ra, m.idxLength(i)) * dqdd_(m.idxLength(i), j);
         rhs_(a, j) = r;
@@ -430,16 +459,42 @@ class Sensitivity : public RunHooks {
     return true;
   }
 
+  /// With dq_, dqd_ loaded at t and the system's (q, q̇): δQ of the joint motors and external
+  /// forces into dQx_ and the derivatives of their actuators' powers into dPx_, direction by
+  /// direction (JointInputDerivatives: T1, X1 by a dual number); a joint motor's own
+  /// parameter adds its direct ∂τ/∂p (torqueFieldDerivative at the joint angle and rate).
+  void jointInputDirections(double t) {
+    const JointData* jd = nullptr;  // θ, θ̇ at (q, q̇), for the direct terms
+    for (int j = 0; j < nparams(); ++j) {
+      const SensitivityParameter& p = params_[static_cast<std::size_t>(j)];
+      int link = -1, axis = 0;
+      double direct = 0.0;
+      if (p.kind == Par::Kind::Signal && isMotor(p.input)) {
+        if (!jd) jd = &sys_.jointOutputs();
+        link = p.link;
+        axis = motorAxis(p.input);
+        direct = torqueFieldDerivative(*torqueOf(p), p.field, t, jd->theta(axis, link), jd->theta_dot(axis, link));
+      }
+      joint_inputs_.evaluate(t, dq_.col(j), dqd_.col(j), link, axis, direct);
+      dQx_.col(j) = joint_inputs_.dQ();
+      for (std::size_t a = 0; a < sys_.actuators().size(); ++a)
+        dPx_(static_cast<Eigen::Index>(a), j) = joint_inputs_.powerDerivative(sys_.actuators()[a]);
+    }
+  }
+
   /// ∂P_a/∂p_j of actuator a at the system's state, dq_ … loaded (and dqdd_ for a prescribed
-  /// length's force): P = f q̇_c, f the input or, for an imposed length, F_p = ID_p − Q_p.
+  /// length's force): P = f q̇_c, f the input or, for an imposed length, F_p = ID_p − Q_p
+  /// (Q_p: an external force's share on the length); a joint motor's or an external force's
+  /// from dPx_.
   double powerDerivative(const Actuator& act, Eigen::Index a, int j, double t) const {
     const Model& m = sys_.model();
+    if (act.kind == Actuator::Kind::JointMotor || act.kind == Actuator::Kind::ExternalForce) return dPx_(a, j);
     const int c = act.coordinate;
     const double f = sys_.actuatorForces()[a], v = sys_.qd()[c];
     double df = 0.0;
     if (act.kind == Actuator::Kind::PrescribedLength) {
       df = dd_.dtau_dq.row(c).dot(dq_.col(j)) + dd_.dtau_dv.row(c).dot(dqd_.col(j)) +
-           data_.M.row(c).dot(dqdd_.col(j)) + idParameter(c, j);
+           data_.M.row(c).dot(dqdd_.col(j)) + idParameter(c, j) - dQx_(c, j);
     } else {
       const int coord = act.kind == Actuator::Kind::TorquePhi ? 0 : act.kind == Actuator::Kind::TorquePsi ? 1 : 2;
       df = inputDerivative(j, act.link, coord, t);
@@ -486,6 +541,10 @@ class Sensitivity : public RunHooks {
   DerivativeData dd_;
   bool error_control_ = true;
   bool uses_link_params_ = false;
+  JointInputDerivatives joint_inputs_;
+  /// δQ of the joint motors and external forces (nq × np) and their actuators' δP (na × np).
+  Matrix dQx_, dPx_;
+  SUNNonlinearSolver nls_ = nullptr;  ///< Adams: the sensitivities' fixed-point solver
   void* mem_ = nullptr;
   N_Vector* yS_ = nullptr;
   std::vector<double> pbar_, scratch_;

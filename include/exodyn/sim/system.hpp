@@ -91,8 +91,7 @@ class SimulationSystem {
     // forces' components.
     for (int i = 0; i < n; ++i)
       for (int k = 0; k < 2; ++k) {
-        if (k == 1 && joints_.joint(i).kind == JointKind::Hinge) continue;
-        if (inputs_[static_cast<std::size_t>(i)].joint_motor[k].isZero()) continue;
+        if (!motorUsed(i, k)) continue;
         actuators_.push_back({Actuator::Kind::JointMotor, i, -1, jointMotorName(k, i), k});
         has_motors_ = true;
       }
@@ -319,6 +318,14 @@ class SimulationSystem {
   const std::vector<ExternalForce>& externalForces() const { return external_; }
   /// The joint torques τ (2 × n) of the last generalizedForces (0 where there is no motor).
   const Eigen::Matrix2Xd& jointTorques() const { return tau_; }
+  /// Link i's joint has a motor on axis k (0, 1) that the run applies: given and not 0, and
+  /// not the second axis of a hinge (docs/model.md §12).
+  bool motorUsed(int i, int k) const {
+    return !(k == 1 && joints_.joint(i).kind == JointKind::Hinge) &&
+           !inputs_[static_cast<std::size_t>(i)].joint_motor[k].isZero();
+  }
+  /// Some joint motor is applied (motorUsed).
+  bool hasMotors() const { return has_motors_; }
 
   /// The joint angles θ and rates θ̇ (2 × n each, in jdata.theta, jdata.theta_dot) at the
   /// current q, q̇ (docs/model.md §12, A1, A2). Allocation-free.
@@ -355,8 +362,7 @@ class SimulationSystem {
       for (int i = 0; i < model_.nlinks(); ++i)
         for (int k = 0; k < 2; ++k) {
           const Torque& m = inputs_[static_cast<std::size_t>(i)].joint_motor[k];
-          const bool used = !(k == 1 && joints_.joint(i).kind == JointKind::Hinge) && !m.isZero();
-          tau_(k, i) = used ? m.value(t, jdata_.theta(k, i), jdata_.theta_dot(k, i)) : 0.0;
+          tau_(k, i) = motorUsed(i, k) ? m.value(t, jdata_.theta(k, i), jdata_.theta_dot(k, i)) : 0.0;
         }
       Q_ += jointMotorForcesFromFrames(model_, joints_, data_, jdata_, tau_);
     }
