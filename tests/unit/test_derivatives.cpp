@@ -98,6 +98,9 @@ std::vector<Case> cases() {
   c.push_back({"chain", exotest::makeModel(exotest::chainParents(4), 3)});
   c.push_back({"tree", exotest::makeModel({-1, 0, 1, 0, 3, 0}, 4)});
   c.push_back({"forest", exotest::makeModel({-1, 0, -1, 2, 3}, 5)});
+  // Subtrees that are not contiguous in the link order (link 2's is {2, 4, 6}, link 3's {3,
+  // 5}): the forward derivatives' solve skips columns by ranges [i, last descendant].
+  c.push_back({"interleaved tree", exotest::makeModel({-1, 0, 0, 1, 2, 3, 2}, 6)});
   for (Case& k : c) k.model.setGravity(Eigen::Vector3d(1.3, -2.1, -9.5));
   return c;
 }
