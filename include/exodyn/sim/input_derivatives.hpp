@@ -13,9 +13,9 @@
 // Allocation-free after construction (the dual's derivative part has a fixed size of 1).
 #pragma once
 
-#include <unsupported/Eigen/AutoDiff>
-
 #include <Eigen/Core>
+// After Eigen/Core: the AutoDiff module needs it first.
+#include <unsupported/Eigen/AutoDiff>
 
 #include <cstddef>
 
