@@ -1,5 +1,5 @@
 """Simulations from Python: exodyn.run gives exosim run's rows and summary, bit for bit, on
-every example; simulate() of the same system gives the same; failures raise SimulationError
+every example (examples/*.yaml and examples/gait/*.yaml); simulate() of the same system gives the same; failures raise SimulationError
 with exosim's message."""
 
 import json
@@ -34,6 +34,27 @@ def test_run_equals_exosim_run(example, tmp_path):
     assert r.stats == ref["stats"] and r.t_final == ref["t_final"]
     assert [w.name for w in r.work] == [a["name"] for a in ref["actuators"]]
     assert r.work_in == ref["work_in"] and r.dissipated == ref["dissipated"]
+
+
+GAIT = sorted((SOURCE_DIR / "examples" / "gait").glob("*.yaml"))
+
+
+@pytest.mark.parametrize("example", GAIT, ids=[p.stem for p in GAIT])
+def test_gait_example_run_equals_exosim_run(example, tmp_path):
+    """The gait examples (joints with motors, a chart, external forces from tables) have no
+    `simulation` block (they are exosim inverse's): run them 0.3 s with --set as a user would."""
+    csv, summary = tmp_path / "out.csv", tmp_path / "summary.json"
+    sets = {"simulation.t_end": 0.3, "simulation.dt_out": 0.01}
+    args = [a for k, v in sets.items() for a in ("--set", f"{k}={v}")]
+    exosim("run", example, "-q", "-o", csv, "--summary", summary, *args)
+    columns, rows = read_csv(csv)
+    r = exodyn.run(example, overrides=sets)
+    assert r.ok and r.status == "completed"
+    assert r.trajectory.columns == columns
+    assert len(rows) == 31 and r.trajectory.values.tolist() == rows  # bit for bit
+    ref = json.loads(summary.read_text())
+    assert without_wall_time(r.summary) == without_wall_time(ref)
+    assert [w.name for w in r.work] == [a["name"] for a in ref["actuators"]]
 
 
 def test_run_with_overrides_equals_exosim_set(tmp_path):
