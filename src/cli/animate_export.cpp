@@ -71,6 +71,22 @@ std::string requireTool(const char* env, const std::vector<std::string>& names, 
 /// group was killed and the caller returns 128 + the signal once its temporary directory is gone.
 constexpr int kToolInterrupted = -3;
 
+/// Ends the process group of `pid` (a tool runTool started) and reaps `pid`: SIGTERM and up to
+/// `grace_s` for it to exit, then SIGKILL to the group (with `grace_s` 0 at once).
+void stopGroup(pid_t pid, double grace_s) {
+  int status = 0;
+  bool reaped = false;
+  if (grace_s > 0) {
+    kill(-pid, SIGTERM);
+    const auto asked = std::chrono::steady_clock::now();
+    while (!(reaped = waitpid(pid, &status, WNOHANG) != 0) &&
+           std::chrono::duration<double>(std::chrono::steady_clock::now() - asked).count() <= grace_s)
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  kill(-pid, SIGKILL);  // the tool, or its helpers if any outlived it
+  if (!reaped) waitpid(pid, &status, 0);
+}
+
 /// Runs argv with stdout and stderr into `log`, at most `timeout_s`; its exit status, -1 when
 /// it could not be started, -2 on the timeout, kToolInterrupted on a signal.
 int runTool(const std::vector<std::string>& argv, const std::string& log, double timeout_s) {
@@ -99,23 +115,11 @@ int runTool(const std::vector<std::string>& argv, const std::string& log, double
     if (r == pid) return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + (WIFSIGNALED(status) ? WTERMSIG(status) : 0);
     if (r < 0) return -1;
     if (pendingSignal() != 0) {  // the tool has its own process group: the terminal's ^C did not reach it
-      // SIGTERM first, so that Chromium removes what it made in $TMPDIR; SIGKILL after 3 s.
-      kill(-pid, SIGTERM);
-      const auto asked = std::chrono::steady_clock::now();
-      while (waitpid(pid, &status, WNOHANG) == 0) {
-        if (std::chrono::duration<double>(std::chrono::steady_clock::now() - asked).count() > 3) {
-          kill(-pid, SIGKILL);
-          waitpid(pid, &status, 0);
-          break;
-        }
-        std::this_thread::sleep_for(std::chrono::milliseconds(10));
-      }
-      kill(-pid, SIGKILL);  // its helpers, if any outlived it
+      stopGroup(pid, 3.0);  // SIGTERM first, so that Chromium removes what it made in $TMPDIR
       return kToolInterrupted;
     }
     if (std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() > timeout_s) {
-      kill(-pid, SIGKILL);
-      waitpid(pid, &status, 0);
+      stopGroup(pid, 0.0);
       return -2;
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
