@@ -111,32 +111,23 @@ exodyn::sim::SimulationOptions tight(double t_end) {
   return o;
 }
 
-}  // namespace
-
-TEST_CASE("sensitivity right-hand side against finite differences of the right-hand side", "[sim][sensitivity]") {
-  // Variants: a prescribed length (the constrained O(n) factor), none (the plain O(n)
-  // factor), the dense path of the system; each with both evaluations of the sensitivity
-  // right-hand side (Sensitivity::Evaluation).
-  const int variant = GENERATE(0, 1, 2);
-  const auto evaluation = GENERATE(exodyn::sim::Sensitivity::Evaluation::Directional,
-                                   exodyn::sim::Sensitivity::Evaluation::Dense);
-  const int setup = variant == 1 ? 1 : 0;
-  const Setup base = makeSetup(setup);
-  exodyn::sim::Simulator sim(base.model, base.inputs, tight(1.0));
-  if (variant == 2) sim.system().useDense(true);
-  const std::vector<Par> params = parameters(sim.system().model(), setup);
-  exodyn::sim::Sensitivity sens(sim, params);
-  sens.setEvaluation(evaluation);
-  INFO("variant " << variant << ", evaluation " << static_cast<int>(evaluation));
-  auto& sys = sim.system();
+/// The sensitivity right-hand side of `sens` against the central difference of the plain
+/// right-hand side of systems built at p ± h: `rhsAt(p, dp, t, y, f)` evaluates f of a system
+/// built with p moved by dp (shares none of the sensitivity code). Along random directions at
+/// random states near (q0, q̇0) (generator seeded with `seed`), at t = t0 + k dt, k = 0…3;
+/// every parameter's error below 1e-6 of the difference's size.
+template <typename RhsAt>
+void checkSensitivityRhs(exodyn::sim::Sensitivity& sens, exodyn::sim::SimulationSystem& sys,
+                         const std::vector<Par>& params, const Eigen::VectorXd& q0, const Eigen::VectorXd& qd0,
+                         unsigned seed, double t0, double dt, RhsAt rhsAt) {
   const int ns = sys.nstate(), np = static_cast<int>(params.size());
-  std::mt19937 gen(3);
+  std::mt19937 gen(seed);
   std::uniform_real_distribution<double> U(-1.0, 1.0);
   for (int trial = 0; trial < 4; ++trial) {
-    const double t = 0.3 + 0.5 * trial;
+    const double t = t0 + dt * trial;
     std::vector<double> y(static_cast<std::size_t>(ns)), S(static_cast<std::size_t>(ns * np)),
         Sdot(static_cast<std::size_t>(ns * np));
-    Eigen::VectorXd q = base.q0, qd = base.qd0;
+    Eigen::VectorXd q = q0, qd = qd0;
     for (int k = 0; k < q.size(); ++k) {
       q[k] += 0.05 * U(gen);
       qd[k] += 0.2 * U(gen);
@@ -155,21 +146,46 @@ TEST_CASE("sensitivity right-hand side against finite differences of the right-h
         yp[static_cast<std::size_t>(k)] += h * s[k];
         ym[static_cast<std::size_t>(k)] -= h * s[k];
       }
-      const Setup sp = perturbed(p, p.kind == Par::Kind::Initial ? 0.0 : h, setup),
-                  sm = perturbed(p, p.kind == Par::Kind::Initial ? 0.0 : -h, setup);
-      exodyn::sim::SimulationSystem a(sp.model, sp.inputs), b(sm.model, sm.inputs);
-      REQUIRE(a.rhs(t, yp.data(), fp.data()));
-      REQUIRE(b.rhs(t, ym.data(), fm.data()));
+      const double dp = p.kind == Par::Kind::Initial ? 0.0 : h;
+      REQUIRE(rhsAt(p, dp, t, yp.data(), fp.data()));
+      REQUIRE(rhsAt(p, -dp, t, ym.data(), fm.data()));
       double scale = 1.0, err = 0.0;
       for (int k = 0; k < ns; ++k) {
         const double fd = (fp[static_cast<std::size_t>(k)] - fm[static_cast<std::size_t>(k)]) / (2 * h);
         scale = std::max(scale, std::abs(fd));
         err = std::max(err, std::abs(fd - Sdot[static_cast<std::size_t>(j * ns + k)]));
       }
-      INFO("parameter " << p.name << " at t = " << t);
+      INFO("parameter " << p.name << " at t = " << t << ": error " << err << " of " << scale);
       CHECK(err / scale < 1e-6);
     }
   }
+}
+
+
+}  // namespace
+
+TEST_CASE("sensitivity right-hand side against finite differences of the right-hand side", "[sim][sensitivity]") {
+  // Variants: a prescribed length (the constrained O(n) factor), none (the plain O(n)
+  // factor), the dense path of the system; each with both evaluations of the sensitivity
+  // right-hand side (Sensitivity::Evaluation).
+  const int variant = GENERATE(0, 1, 2);
+  const auto evaluation = GENERATE(exodyn::sim::Sensitivity::Evaluation::Directional,
+                                   exodyn::sim::Sensitivity::Evaluation::Dense);
+  const int setup = variant == 1 ? 1 : 0;
+  const Setup base = makeSetup(setup);
+  exodyn::sim::Simulator sim(base.model, base.inputs, tight(1.0));
+  if (variant == 2) sim.system().useDense(true);
+  const std::vector<Par> params = parameters(sim.system().model(), setup);
+  exodyn::sim::Sensitivity sens(sim, params);
+  sens.setEvaluation(evaluation);
+  INFO("variant " << variant << ", evaluation " << static_cast<int>(evaluation));
+  auto& sys = sim.system();
+  checkSensitivityRhs(sens, sys, params, base.q0, base.qd0, 3, 0.3, 0.5,
+                      [&](const Par& p, double dp, double t, const double* y, double* f) {
+                        const Setup sp = perturbed(p, dp, setup);
+                        exodyn::sim::SimulationSystem a(sp.model, sp.inputs);
+                        return a.rhs(t, y, f);
+                      });
 }
 
 TEST_CASE("sensitivities of a run against finite differences of two runs", "[sim][sensitivity]") {
@@ -422,46 +438,12 @@ TEST_CASE("sensitivity right-hand side with joint motors and external forces aga
   exodyn::sim::Sensitivity sens(sim, params);
   auto& sys = sim.system();
   REQUIRE(sys.hasMotors());
-  const int ns = sys.nstate(), np = static_cast<int>(params.size());
-  std::mt19937 gen(5);
-  std::uniform_real_distribution<double> U(-1.0, 1.0);
-  for (int trial = 0; trial < 4; ++trial) {
-    const double t = 0.2 + 0.45 * trial;
-    std::vector<double> y(static_cast<std::size_t>(ns)), S(static_cast<std::size_t>(ns * np)),
-        Sdot(static_cast<std::size_t>(ns * np));
-    Eigen::VectorXd q = base.q0, qd = base.qd0;
-    for (int k = 0; k < q.size(); ++k) {
-      q[k] += 0.05 * U(gen);
-      qd[k] += 0.2 * U(gen);
-    }
-    sys.packState(q, qd, y.data());
-    for (double& v : S) v = U(gen);
-    REQUIRE(sens.sensitivityRhs(t, y.data(), S.data(), Sdot.data()));
-    for (int j = 0; j < np; ++j) {
-      const double h = 1e-6;
-      std::vector<double> fp(static_cast<std::size_t>(ns)), fm(static_cast<std::size_t>(ns)), yp = y, ym = y;
-      const Par& p = params[static_cast<std::size_t>(j)];
-      const double* s = S.data() + j * ns;
-      for (int k = 0; k < ns; ++k) {
-        yp[static_cast<std::size_t>(k)] += h * s[k];
-        ym[static_cast<std::size_t>(k)] -= h * s[k];
-      }
-      const JointSetup sp = perturbedJoint(p, p.kind == Par::Kind::Initial ? 0.0 : h),
-                       sm = perturbedJoint(p, p.kind == Par::Kind::Initial ? 0.0 : -h);
-      exodyn::sim::SimulationSystem a(sp.model, sp.inputs, sp.joints, sp.external),
-          b(sm.model, sm.inputs, sm.joints, sm.external);
-      REQUIRE(a.rhs(t, yp.data(), fp.data()));
-      REQUIRE(b.rhs(t, ym.data(), fm.data()));
-      double scale = 1.0, err = 0.0;
-      for (int k = 0; k < ns; ++k) {
-        const double fd = (fp[static_cast<std::size_t>(k)] - fm[static_cast<std::size_t>(k)]) / (2 * h);
-        scale = std::max(scale, std::abs(fd));
-        err = std::max(err, std::abs(fd - Sdot[static_cast<std::size_t>(j * ns + k)]));
-      }
-      INFO("parameter " << p.name << " at t = " << t << ": error " << err << " of " << scale);
-      CHECK(err / scale < 1e-6);
-    }
-  }
+  checkSensitivityRhs(sens, sys, params, base.q0, base.qd0, 5, 0.2, 0.45,
+                      [&](const Par& p, double dp, double t, const double* y, double* f) {
+                        const JointSetup sp = perturbedJoint(p, dp);
+                        exodyn::sim::SimulationSystem a(sp.model, sp.inputs, sp.joints, sp.external);
+                        return a.rhs(t, y, f);
+                      });
 }
 
 TEST_CASE("joint motors' and external forces' dQ: the dual number against central differences of T1 and X1",
